@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(sievelab VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---- parts (each can be switched off; a headless build needs neither GLFW nor ImGui) ----
+option(SIEVELAB_BUILD_APP    "sievelab command line" ON)
+option(SIEVELAB_BUILD_RENDER "off-screen renderer (OSMesa/EGL): frames and plots" ON)
+option(SIEVELAB_BUILD_GUI    "sievelab-gui window (GLFW + Dear ImGui)" ON)
+option(SIEVELAB_BUILD_TESTS  "GoogleTest suites under ctest" ON)
+option(SIEVELAB_BUILD_BENCH  "Google Benchmark executables and the peer bench" OFF)
+option(SIEVELAB_BUILD_FUZZ   "libFuzzer target for the scene parser (clang only)" OFF)
+set(SIEVELAB_SANITIZE "" CACHE STRING "sanitizers: '' | address,undefined | thread")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Determinism: no fused multiply-add contraction, so results do not depend on what the
+# compiler chose to fuse (Box2D does the same).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(SIEVELAB_SANITIZE)
+  add_compile_options(-fsanitize=${SIEVELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SIEVELAB_SANITIZE})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+
+# The renderer needs an off-screen GL context: OSMesa or EGL.
+set(SIEVELAB_HAVE_RENDER OFF)
+if(SIEVELAB_BUILD_RENDER)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+    pkg_check_modules(EGL IMPORTED_TARGET egl)
+  endif()
+  find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
+  if((OSMESA_FOUND OR EGL_FOUND) AND STB_INCLUDE_DIR)
+    set(SIEVELAB_HAVE_RENDER ON)
+    add_subdirectory(render)
+  else()
+    message(STATUS "sievelab: no OSMesa/EGL or stb found - building without the renderer")
+  endif()
+endif()
+
+if(SIEVELAB_BUILD_APP OR SIEVELAB_BUILD_GUI)
+  add_subdirectory(app)
+endif()
+
+if(SIEVELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SIEVELAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

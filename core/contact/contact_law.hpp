@@ -1,0 +1,95 @@
+// Hertz–Mindlin contact with Tsuji-type damping, one contact at a time (paper Eqs. 1-6).
+//
+// Normal (Hertz; Johnson, Contact Mechanics 1985, eq. 4.23):   F_e = K delta^(3/2), K = 4/3 E* sqrt(R*)
+// Normal dashpot (Tsuji, Tanaka & Ishida, Powder Technol. 71 (1992) 239):
+//   F_d = eta delta^(1/4) d(delta)/dt,  eta = alpha(e) sqrt(m* K).
+// With this form the restitution coefficient is independent of the impact speed and depends on
+// alpha alone; alpha(e) is found by solving the dimensionless contact ODE exactly (restitution.cpp),
+// so the requested e is recovered for every e in (0, 1] — unlike the closed-form linear-spring
+// formula that LIGGGHTS uses, which gives a different e for a Hertz spring.
+// The normal force is clipped at zero (no attraction): the contact ends when it would pull.
+// Tangential (Mindlin, no-slip): k_t = 8 G* sqrt(R* delta), spring on the accumulated tangential
+// displacement xi (rotated into the current tangent plane each step), dashpot of the same Tsuji form
+// eta_t = alpha sqrt(2/3 m* k_t); Coulomb limit |F_t| <= mu F_n: when the spring alone exceeds it the
+// contact slides, the spring is cut back to mu F_n and the dashpot is off (paper, after Eq. 6).
+#pragma once
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace sievelab {
+
+using Vec3 = Eigen::Vector3d;
+
+// Constants of one material pair (particle-particle or particle-wall).
+struct ContactLaw {
+  double e_star_pa = 0;   // effective Young's modulus 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2
+  double g_star_pa = 0;   // effective shear modulus 1/G* = 2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2
+  double alpha = 0;       // Tsuji damping coefficient for the requested restitution
+  double friction = 0;    // Coulomb coefficient
+};
+
+// What one contact gives back for one step.
+struct ContactForce {
+  Vec3 force{0, 0, 0};       // on "self" (the body the normal points to)
+  Vec3 tangential{0, 0, 0};  // tangential part of force (for the torques)
+  double dissipated_j = 0;   // energy lost this step by the dashpots and sliding
+  double elastic_j = 0;      // energy now stored in the normal and tangential springs
+};
+
+// overlap_m > 0, n unit from the other body to self, v_rel the velocity of self's contact point
+// relative to the other's, xi the tangential history (updated in place).
+inline ContactForce hertz_mindlin(const ContactLaw& law, double overlap_m, double r_eff_m,
+                                  double m_eff_kg, const Vec3& n, const Vec3& v_rel, Vec3& xi,
+                                  double dt_s) {
+  ContactForce out;
+  const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
+  const double k_hertz = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff_m);
+  const double f_elastic = (4.0 / 3.0) * law.e_star_pa * sqrt_rd * overlap_m;  // K delta^(3/2)
+  const double vn = v_rel.dot(n);                                               // -d(delta)/dt
+  const double eta_n = law.alpha * std::sqrt(m_eff_kg * k_hertz) * std::sqrt(std::sqrt(overlap_m));
+  double fn = f_elastic - eta_n * vn;
+  if (fn < 0) fn = 0;
+  // dissipation rate (F_n - F_e) * d(delta)/dt, >= 0 also when clipped (see header)
+  out.dissipated_j = (fn - f_elastic) * (-vn) * dt_s;
+  out.elastic_j = 0.4 * f_elastic * overlap_m;  // 2/5 K delta^(5/2)
+
+  // tangential: rotate the history into the current tangent plane, keeping its length
+  const Vec3 vt = v_rel - vn * n;
+  const double xi_len2 = xi.squaredNorm();
+  if (xi_len2 > 0) {
+    xi -= xi.dot(n) * n;
+    const double l2 = xi.squaredNorm();
+    if (l2 > 0) xi *= std::sqrt(xi_len2 / l2);
+  }
+  const Vec3 xi_old = xi;
+  xi += vt * dt_s;
+  const double kt = 8.0 * law.g_star_pa * sqrt_rd;
+  Vec3 ft = -kt * xi;
+  const double f_max = law.friction * fn;
+  const double fs2 = ft.squaredNorm();
+  if (fs2 > f_max * f_max) {
+    // sliding: spring held at the Coulomb limit, no dashpot
+    const double scale = fs2 > 0 ? f_max / std::sqrt(fs2) : 0.0;
+    ft *= scale;
+    xi = kt > 0 ? Vec3(-ft / kt) : Vec3(Vec3::Zero());
+  } else {
+    const double eta_t = law.alpha * std::sqrt((2.0 / 3.0) * m_eff_kg * kt);
+    ft -= eta_t * vt;
+    const double f2 = ft.squaredNorm();
+    if (f2 > f_max * f_max) ft *= f_max / std::sqrt(f2);
+  }
+  // work of the tangential force on the relative motion, minus the spring's gain, is what is lost
+  const double spring_gain = 0.5 * kt * (xi.squaredNorm() - xi_old.squaredNorm());
+  out.dissipated_j += -ft.dot(vt) * dt_s - spring_gain;
+  out.elastic_j += 0.5 * kt * xi.squaredNorm();
+  out.tangential = ft;
+  out.force = fn * n + ft;
+  return out;
+}
+
+// Effective moduli of a material pair; a rigid partner contributes nothing.
+double effective_youngs_modulus(double e1, double nu1, double e2, double nu2, bool rigid2);
+double effective_shear_modulus(double e1, double nu1, double e2, double nu2, bool rigid2);
+
+}  // namespace sievelab

@@ -1,0 +1,22 @@
+// The initial bed (DESIGN.md): particles placed at random without touching in the column,
+// above the closed shutter, seeded; arranged at random, small on top or small at the bottom.
+#pragma once
+#include <vector>
+
+#include "core/model/scene.hpp"
+#include "core/sim/snapshot.hpp"
+
+namespace sievelab {
+
+struct BedParticle {
+  double x_m, y_m, z_m, diameter_m;
+  SizeClass size_class;
+};
+
+// Random sequential addition in a cylinder of radius region_radius_m starting at base_z_m
+// (lowest allowed particle bottom), at a loose packing fraction kLoosePacking per layer.
+// Layered arrangements fill one band per size class. Same seed, same bed, on any platform.
+inline constexpr double kLoosePacking = 0.30;
+std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m);
+
+}  // namespace sievelab

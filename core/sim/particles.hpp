@@ -1,0 +1,42 @@
+// Particle state as structure of arrays: one std::vector per quantity, all of length n.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/sim/snapshot.hpp"
+
+namespace sievelab {
+
+// Tangential history of one particle-wall / particle-mesh contact.
+struct WallHistory {
+  std::uint64_t key = 0;   // 0: free slot; else which wall or mesh feature (see wall_key)
+  double xi[3] = {0, 0, 0};
+};
+inline constexpr int kWallSlots = 8;  // contacts with walls and mesh one particle can remember
+
+struct Particles {
+  std::vector<double> x, y, z;          // position, m
+  std::vector<double> vx, vy, vz;       // velocity, m/s
+  std::vector<double> wx, wy, wz;       // angular velocity, rad/s
+  std::vector<double> fx, fy, fz;       // force of the last evaluation, N
+  std::vector<double> tx, ty, tz;       // torque of the last evaluation, N m
+  std::vector<double> radius;           // m
+  std::vector<double> mass;             // kg
+  std::vector<double> inv_mass;         // 1/kg
+  std::vector<double> inv_inertia;      // 1/(kg m^2), solid sphere 2/5 m r^2
+  std::vector<double> work_in;          // J done on it by moving walls and mesh since t = 0
+  std::vector<double> dissipated;       // J lost in its contacts since t = 0 (half of each pair's)
+  std::vector<double> x0, y0, z0;       // position at the last neighbour-list build
+  std::vector<std::uint32_t> id;        // stable id, 0..n0-1 in creation order
+  std::vector<SizeClass> size_class;
+  std::vector<WallHistory> wall;        // (n x kWallSlots)
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+  // Keeps the particles whose keep[i] is true, in the order given by order (a permutation of a
+  // subset of indices): the neighbour list uses it to sort by cell and drop sieved particles.
+  void reorder(const std::vector<std::uint32_t>& order);
+};
+
+}  // namespace sievelab

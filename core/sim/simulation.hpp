@@ -1,0 +1,123 @@
+// The simulation: a scene turned into a model (constants) and a state (structure of arrays),
+// stepped with a fixed dt. The only object the faces (CLI, window, benchmarks) talk to.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/model/scene.hpp"
+#include "core/sim/snapshot.hpp"
+
+namespace sievelab {
+
+// The critical time step and what it was derived from (see core/contact/time_step.hpp).
+struct TimeStepReport {
+  double rayleigh_s = 0;         // Rayleigh wave step of the smallest particle
+  double hertz_contact_s = 0;    // shortest Hertz contact duration at the impact speed
+  double impact_speed_mps = 0;   // the scene's largest expected impact speed
+  double critical_s = 0;         // the largest dt we call safe: min(f_R * rayleigh, hertz / n_c)
+  double dt_s = 0;               // the dt the run uses
+  bool dt_auto = false;
+};
+
+// A run stopped by a stability guard (exit status 3).
+class StabilityError : public std::runtime_error {
+ public:
+  StabilityError(const std::string& what, std::uint64_t step, long particle_id)
+      : std::runtime_error(what), step_(step), particle_id_(particle_id) {}
+  std::uint64_t step() const { return step_; }
+  long particle_id() const { return particle_id_; }  // -1 when no particle is to blame
+ private:
+  std::uint64_t step_;
+  long particle_id_;
+};
+
+// A scene the physics cannot run as given (exit status 2): e.g. the bed does not fit.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(const std::string& key, const std::string& what)
+      : std::runtime_error(what), key_(key) {}
+  const std::string& key() const { return key_; }
+ private:
+  std::string key_;
+};
+
+// Energy bookkeeping (J), kept during the step.
+struct EnergyLedger {
+  double kinetic_j = 0;      // translational + rotational
+  double potential_j = 0;    // gravity, relative to z = 0
+  double elastic_j = 0;      // stored in normal and tangential springs
+  double work_in_j = 0;      // done on the particles by moving walls and mesh since t = 0
+  double dissipated_j = 0;   // by damping and friction since t = 0
+  double initial_j = 0;      // kinetic + potential + elastic at t = 0
+  // (now - initial) - work_in + dissipated; 0 for an exact integration
+  double residual_j() const { return kinetic_j + potential_j + elastic_j - initial_j - work_in_j + dissipated_j; }
+};
+
+struct SimulationOptions {
+  int threads = 0;               // 0: all cores
+  bool allow_unstable = false;   // run a dt above the critical step anyway (with a warning)
+};
+
+class World;  // the model, the state and the work space (core/sim/world.hpp)
+
+class Simulation {
+ public:
+  // Builds the bed and checks dt against the critical step. Throws SceneError for a scene
+  // the physics cannot run, StabilityError for a dt above the critical step (unless allowed).
+  Simulation(const Scene& scene, const SimulationOptions& options);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  const Scene& scene() const;
+  const TimeStepReport& time_step() const;
+  std::vector<std::string> warnings() const;  // e.g. an allowed unstable dt
+
+  // Generated bed with particles.settle: fall onto the closed shutter until at rest, then
+  // open it. Simulated time stays at 0 (settling happens before t = 0). No-op otherwise.
+  void settle();
+  bool settled() const;
+
+  // One fixed step of dt. Throws StabilityError when a guard trips (NaN, energy growth
+  // with no source, overlap beyond the limit, a particle outside the domain).
+  void step();
+  // Steps until time() >= t_s (rounded to whole steps).
+  void run_until(double t_s);
+
+  double time_s() const;
+  std::uint64_t step_count() const;
+  int particle_count() const;       // particles still in the simulation
+  int threads() const;
+
+  // Live vibration change (window sliders): takes effect at the next step, the mesh's
+  // position and velocity stay continuous (see core/sim/vibration.hpp).
+  void set_vibration(double frequency_hz, double amplitude_m);
+  double mesh_z_m() const;
+  double mesh_vz_mps() const;
+
+  // Takes a sample of the diagnostics now: updates the blocking map (with its "since when")
+  // and appends the sample to the curve that snapshots carry.
+  Sample sample();
+  const std::vector<ApertureState>& apertures() const;  // blocking map now
+  EnergyLedger energy() const;
+  Snapshot snapshot() const;                        // a copy for viewers
+  std::uint64_t state_hash() const;                 // FNV-1a over the full state's bits
+
+  // Per-particle state (ids, positions, velocities, angular velocities), for particles.csv
+  struct ParticleRow {
+    std::uint32_t id;
+    double x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, wx_rps, wy_rps, wz_rps, radius_m;
+  };
+  std::vector<ParticleRow> particle_rows() const;
+
+  World& world();  // for tests and benchmarks of the core only
+  const World& world() const;
+
+ private:
+  std::unique_ptr<World> world_;
+};
+
+}  // namespace sievelab

@@ -1,0 +1,51 @@
+// An immutable copy of what a viewer needs, published by the simulation after a step.
+// Renderers and the window read only this, never the live state.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/mesh.hpp"
+
+namespace sievelab {
+
+// One sample of the bed diagnostics (DESIGN.md "Definitions").
+struct Sample {
+  double t_s = 0;
+  double residue = 1;                // small particles above the mesh / small particles at t = 0
+  double blocked_fraction = 0;       // blocked / countable apertures
+  double rel_velocity_mps = 0;       // mean vz of large minus small particles on the mesh
+  double small_bottom_fraction = 0;  // small on the mesh within one large diameter of its top
+  int particles_left = 0;
+  int blocked_apertures = 0;
+};
+
+// One countable aperture and what blocks it.
+struct ApertureState {
+  ApertureIndex index;
+  float centre_x_m = 0, centre_y_m = 0;
+  bool blocked = false;
+  std::uint32_t particle_id = 0;  // valid when blocked
+  double blocked_since_s = 0;     // valid when blocked
+};
+
+enum class SizeClass : std::uint8_t { small = 0, large = 1 };
+
+struct Snapshot {
+  std::uint64_t step = 0;
+  double t_s = 0;
+  // particles (structure of arrays, n each), floats are enough to draw
+  std::vector<float> x_m, y_m, z_m, radius_m, speed_mps;
+  std::vector<SizeClass> size_class;
+  std::vector<std::uint32_t> id;
+  // the sieve and the column
+  MeshGeometry mesh;
+  double mesh_z_m = 0;               // vibration displacement of mesh and column at t_s
+  bool column_enabled = true;
+  double column_diameter_m = 0.2, column_height_m = 0.15;
+  std::vector<ApertureState> apertures;
+  // diagnostics: the newest sample and the curve so far
+  Sample latest;
+  std::vector<Sample> curve;
+};
+
+}  // namespace sievelab

@@ -1,0 +1,102 @@
+// Everything one simulation is made of, split the MuJoCo way:
+//   Model — constants derived once from the scene (never written by the step),
+//   State — what the step advances (particles, contact history, vibration, time, tallies),
+//   the work space (thread pool, neighbour list scratch) lives beside them.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/contact/contact_law.hpp"
+#include "core/mesh/mesh.hpp"
+#include "core/model/scene.hpp"
+#include "core/neighbor/verlet_list.hpp"
+#include "core/sim/particles.hpp"
+#include "core/sim/simulation.hpp"
+#include "core/sim/vibration.hpp"
+#include "core/util/thread_pool.hpp"
+
+namespace sievelab {
+
+struct Plane {
+  Vec3 point{0, 0, 0};
+  Vec3 normal{0, 0, 1};  // unit, towards the particles
+};
+
+// Keys of the wall-contact history slots (particles.hpp WallHistory::key).
+inline constexpr std::uint64_t kKeyColumn = 1;
+inline constexpr std::uint64_t kKeyShutter = 2;
+inline constexpr std::uint64_t kKeyPlane0 = 16;                // + plane index
+inline constexpr std::uint64_t kKeyMeshBit = 1ull << 63;       // | mesh feature id
+
+struct Model {
+  Scene scene;
+  double dt_s = 1e-5;
+  double g_mps2 = 9.81;
+  ContactLaw particle_law;           // particle-particle
+  ContactLaw wall_law;               // particle-wall, -mesh, -floor, -shutter
+  MeshGeometry mesh;
+  double passing_diameter_m = 0;     // largest sphere that passes an aperture
+  bool column = true;
+  double column_radius_m = 0.1;
+  std::vector<Plane> planes;
+  double shutter_gap_m = 1e-3;       // shutter top above the mesh top while settling
+  double overlap_limit = 0.2;        // guard: overlap / smaller radius
+  double domain_top_m = 10;          // guard: particles above this have left the domain
+  double large_diameter_m = 0;       // for small-at-bottom
+  TimeStepReport time_step;
+  int threads = 1;
+};
+
+struct State {
+  Particles particles;
+  std::vector<std::uint8_t> alive;   // scratch for the neighbour list rebuild
+  VerletList neighbours;
+  Vibration vibration;
+  bool shutter_closed = false;
+  double t_s = 0;
+  std::uint64_t step = 0;
+  std::uint64_t settle_steps = 0;
+  bool settled = false;
+  // tallies
+  int small_initial = 0;
+  int small_sieved = 0;
+  int large_leaked = 0;              // large particles that passed the mesh (should stay 0)
+  double removed_energy_j = 0;       // kinetic + potential carried away by sieved particles
+  double removed_work_j = 0, removed_dissipated_j = 0;
+  double initial_energy_j = 0;
+  // blocking map (countable apertures in fixed order)
+  std::vector<ApertureState> apertures;
+  std::vector<int> aperture_lookup;  // dense (i, j) -> index into apertures, -1 when not countable
+  int lookup_half = 0;               // lookup grid is (2 half + 1)^2 around (0, 0)
+  std::vector<Sample> curve;
+  std::vector<std::string> warnings;
+};
+
+// Per-thread results of a parallel pass, combined in a fixed order.
+struct Guard {
+  double worst_overlap = 0;          // overlap / smaller radius
+  long worst_overlap_id = -1;
+  long nan_id = -1;
+  double max_disp2 = 0;              // largest squared displacement since the list was built
+};
+
+class World {
+ public:
+  World(const Scene& scene, const SimulationOptions& options);
+  Model model;
+  State state;
+  std::unique_ptr<ThreadPool> pool;
+  // pair results of the last force pass: (pairs x 8) = force on owner (3), n x F_t (3), dissipated, elastic
+  std::vector<double> pair_out;
+  std::vector<double> elastic;       // (n) elastic energy in the particle's contacts (pairs halved)
+};
+
+// The stages of one step (core/sim/step.cpp), in the paper's order (Fig. 3).
+void compute_forces(World& w, Guard& guard);
+void step_world(World& w);
+void rebuild_neighbours(World& w);
+
+}  // namespace sievelab

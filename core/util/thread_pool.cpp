@@ -1,0 +1,64 @@
+#include "core/util/thread_pool.hpp"
+
+namespace sievelab {
+
+namespace {
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+constexpr int kSpins = 20000;
+}  // namespace
+
+ThreadPool::ThreadPool(int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
+  if (threads <= 0) threads = 1;
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
+}
+
+ThreadPool::~ThreadPool() {
+  stop_.store(true, std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  for (auto& w : workers_) w.join();
+}
+
+void ThreadPool::parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+  const std::size_t parts = static_cast<std::size_t>(size());
+  if (parts == 1 || n < 2 * parts) {
+    if (n > 0) body(0, n);
+    return;
+  }
+  body_ = &body;
+  n_ = n;
+  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  body(0, n / parts);
+  int spins = 0;
+  while (pending_.load(std::memory_order_acquire) != 0) {
+    if (++spins < kSpins) cpu_relax(); else std::this_thread::yield();
+  }
+  body_ = nullptr;
+}
+
+void ThreadPool::worker_loop(int index) {
+  unsigned seen = generation_.load(std::memory_order_acquire);
+  for (;;) {
+    int spins = 0;
+    unsigned now;
+    while ((now = generation_.load(std::memory_order_acquire)) == seen) {
+      if (++spins < kSpins) cpu_relax(); else generation_.wait(seen, std::memory_order_acquire);
+    }
+    seen = now;
+    if (stop_.load(std::memory_order_acquire)) return;
+    const std::size_t parts = static_cast<std::size_t>(size());
+    const std::size_t begin = n_ * static_cast<std::size_t>(index) / parts;
+    const std::size_t end = n_ * static_cast<std::size_t>(index + 1) / parts;
+    (*body_)(begin, end);
+    pending_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+}
+
+}  // namespace sievelab

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian package sievelab uses. Idempotent; needs root (or sudo).
+#   scripts/install-deps.sh            everything: core, CLI, off-screen renderer, window, tests
+#   scripts/install-deps.sh --headless core + CLI + tests only (no GLFW, no ImGui)
+#   scripts/install-deps.sh --peers    also the peer DEM codes (LIGGGHTS, LAMMPS) for bench/cross-checks
+set -euo pipefail
+headless=0; peers=0
+for a in "$@"; do
+  case "$a" in
+    --headless) headless=1 ;;
+    --peers) peers=1 ;;
+    *) echo "install-deps.sh: unknown option '$a' (use --headless or --peers)" >&2; exit 2 ;;
+  esac
+done
+SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+pkgs=(build-essential cmake ninja-build pkg-config
+      libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+      libgtest-dev libgmock-dev libbenchmark-dev
+      libstb-dev libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 fonts-dejavu-core)
+if [ "$headless" = 0 ]; then
+  pkgs+=(libglfw3-dev libimgui-dev xvfb xauth)
+fi
+if [ "$peers" = 1 ]; then
+  pkgs+=(liggghts lammps clang)
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${pkgs[@]}"

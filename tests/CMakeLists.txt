@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per part; one test file per core file (tests/core/<name>_test.cpp).
+# Tests that take long carry the ctest label "slow"; the stability suite "stability".
+function(sievelab_add_test_dir name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+sievelab_add_test_dir(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core sievelab_core)
+if(TARGET sievelab_render)
+  sievelab_add_test_dir(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/render sievelab_render sievelab_core)
+endif()
+if(TARGET sievelab_app_lib)
+  sievelab_add_test_dir(app_tests ${CMAKE_CURRENT_SOURCE_DIR}/app sievelab_app_lib)
+  if(TARGET sievelab_app_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+    add_subdirectory(app)
+  endif()
+endif()
+if(TARGET sievelab-gui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()
