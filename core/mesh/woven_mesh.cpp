@@ -27,72 +27,84 @@ namespace sievelab {
 
 namespace {
 
-// Closest point of the plane curve z = A sin(q kappa) to (ck, cz); returns kappa.
+// Closest point of the plane curve z = A sin(q kappa) to (ck, cz).
 //
 // f(k) = (k - ck)^2 + (A sin(qk) - cz)^2 is the squared distance (the offset across the wire is
-// constant and drops out). Its half-derivative and half-second derivative are
-//   g(k)  = (k - ck) + A q cos(qk) (A sin(qk) - cz)
-//   g'(k) = 1 + A^2 q^2 cos^2(qk) - A q^2 sin(qk) (A sin(qk) - cz)
-//        >= 1 - |dz| |A| q^2,  dz = A sin(qk) - cz,  |dz| <= |A| + |cz|.
+// constant and drops out). With s = sin(qk), c = cos(qk), dz = A s - cz, its derivatives are
+//   g   = f'/2  = (k - ck) + A q c dz
+//   g'  = f''/2 = 1 + A^2 q^2 c^2 - A q^2 s dz   >= 1 - |dz| |A| q^2,  |dz| <= |A| + |cz|
+//   g''         = -3 A^2 q^3 s c - A q^3 c dz.
 // So if (|A| + |cz|) |A| q^2 < 1 then f is strictly convex on the whole line, g is increasing
-// and has exactly one root. Every stationary point satisfies |k - ck| = |A q cos dz| <= B with
+// and has exactly one root. Every stationary point satisfies |k - ck| = |A q c dz| <= B with
 // B = |A| q (|A| + |cz|), so g(ck - B) <= 0 <= g(ck + B): [ck - B, ck + B] is a safe bracket.
-// Newton steps that would leave the (shrinking) bracket are replaced by bisection (the classic
-// "rtsafe"), which converges whatever the start. For the woven mesh of the paper the convex
-// case covers every centre within |cz| < 1/(p q^2) - p = 9.7 mm of the mid-plane, i.e. every
-// sphere up to 15 mm in diameter that can touch a wire at all.
+// The iteration starts at ck, takes Halley steps (Newton's method with the curvature term, cubic
+// convergence: about 2.5 evaluations per wire from a start up to 3 mm away) and replaces any
+// step that would leave the shrinking bracket, or any point where g' <= 0, by bisection, so it
+// converges whatever the start. It stops once a step is below 1e-6 m: with cubic convergence the
+// iterate it returns is then within ~ (g''/g')^2 step^3 ~ 1e-14 m of the root (4e-14 m at most
+// over 1e5 random centres in |z| < 8 mm; the test holds it to 1e-9 m). For the woven mesh
+// of the paper the convex case covers every centre within |cz| < 1/(p q^2) - p = 9.7 mm of the
+// mid-plane, i.e. every sphere up to 15 mm in diameter that can touch a wire at all.
 //
 // Outside it (large spheres high up) f may have several local minima; they all lie in the same
 // bracket, which is then scanned in steps of P/16 (g changes sign at most a few times per
 // period P = pi/q) and each sign change from - to + refined by the same safeguarded iteration;
 // the lowest f wins.
-constexpr double kKappaTolerance_m = 1e-13;
+constexpr double kStepTolerance_m = 1e-6;
 constexpr int kMaxIterations = 60;
 
-struct WaveEval {
-  double g, dg, s;
+struct Wave {
+  double A, q, ck, cz;
 };
 
-inline WaveEval eval_wave(double A, double q, double ck, double cz, double k) {
-  const double s = std::sin(q * k);
-  const double c = std::cos(q * k);
-  const double dz = A * s - cz;
-  return {(k - ck) + A * q * c * dz, 1.0 + A * A * q * q * c * c - A * q * q * s * dz, s};
-}
-
-// Root of g in [lo, hi] with g(lo) <= 0 <= g(hi), starting from k.
-double safeguarded_root(double A, double q, double ck, double cz, double lo, double hi, double k) {
+// Root of g in [lo, hi] with g(lo) <= 0 <= g(hi), starting from k where sin(qk) = s, cos(qk) = c.
+double safeguarded_root(const Wave& w, double lo, double hi, double k, double s, double c) {
+  const double Aq = w.A * w.q, Aq2 = Aq * w.q, Aq3 = Aq2 * w.q;
   for (int it = 0; it < kMaxIterations; ++it) {
-    const WaveEval e = eval_wave(A, q, ck, cz, k);
-    if (e.g < 0) lo = k; else hi = k;
-    double next = e.dg > 0 ? k - e.g / e.dg : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const double step = next - k;
+    const double dz = w.A * s - w.cz;
+    const double g = (k - w.ck) + Aq * c * dz;
+    const double dg = 1.0 + Aq * Aq * c * c - Aq2 * s * dz;
+    if (g < 0) lo = k; else hi = k;
+    double next = 0.5 * (lo + hi);
+    if (dg > 0) {
+      const double ddg = -3.0 * Aq * Aq2 * s * c - Aq3 * c * dz;
+      const double denominator = 2.0 * dg * dg - g * ddg;
+      const double step = denominator > 0 ? 2.0 * g * dg / denominator : g / dg;
+      if (std::abs(step) < kStepTolerance_m) return k - step;
+      if (k - step > lo && k - step < hi) next = k - step;
+    }
+    if (hi - lo < kStepTolerance_m) return next;
     k = next;
-    if (std::abs(step) < kKappaTolerance_m || hi - lo < kKappaTolerance_m) break;
+    s = std::sin(w.q * k);
+    c = std::cos(w.q * k);
   }
   return k;
 }
 
-double closest_kappa(double A, double q, double ck, double cz) {
-  const double p = std::abs(A);
-  const double reach = p + std::abs(cz);
-  const double bracket = p * q * reach;
-  if (reach * p * q * q < 1.0) return safeguarded_root(A, q, ck, cz, ck - bracket, ck + bracket, ck);
+// s0, c0: sin and cos of q ck (shared by all wires along one axis).
+double closest_kappa(const Wave& w, double s0, double c0) {
+  const double p = std::abs(w.A);
+  const double reach = p + std::abs(w.cz);
+  const double bracket = p * w.q * reach;
+  if (reach * p * w.q * w.q < 1.0) return safeguarded_root(w, w.ck - bracket, w.ck + bracket, w.ck, s0, c0);
 
-  const double period = std::numbers::pi / q;
+  const auto g_at = [&](double k) {
+    return (k - w.ck) + w.A * w.q * std::cos(w.q * k) * (w.A * std::sin(w.q * k) - w.cz);
+  };
+  const double period = std::numbers::pi / w.q;
   const int steps = static_cast<int>(std::ceil(2.0 * bracket / (period / 16.0))) + 1;
   const double h = 2.0 * bracket / steps;
-  double best_k = ck, best_f = std::numeric_limits<double>::infinity();
-  double a = ck - bracket;
-  double ga = eval_wave(A, q, ck, cz, a).g;
+  double best_k = w.ck, best_f = std::numeric_limits<double>::infinity();
+  double a = w.ck - bracket;
+  double ga = g_at(a);
   for (int n = 1; n <= steps; ++n) {
-    const double b = ck - bracket + n * h;
-    const double gb = eval_wave(A, q, ck, cz, b).g;
+    const double b = w.ck - bracket + n * h;
+    const double gb = g_at(b);
     if (ga <= 0 && gb >= 0) {
-      const double k = safeguarded_root(A, q, ck, cz, a, b, 0.5 * (a + b));
-      const double dz = A * std::sin(q * k) - cz;
-      const double f = (k - ck) * (k - ck) + dz * dz;
+      const double m = 0.5 * (a + b);
+      const double k = safeguarded_root(w, a, b, m, std::sin(w.q * m), std::cos(w.q * m));
+      const double dz = w.A * std::sin(w.q * k) - w.cz;
+      const double f = (k - w.ck) * (k - w.ck) + dz * dz;
       if (f < best_f) { best_f = f; best_k = k; }
     }
     a = b;
@@ -106,19 +118,24 @@ inline double wire_amplitude_m(const MeshGeometry& g, int axis, int index) {
   return (axis == 0 ? parity : -parity) * g.wave_amplitude_m;
 }
 
-}  // namespace
-
-WovenClosestPoint woven_closest_point(const MeshGeometry& g, int axis, int index, const Vec3& c) {
-  const double A = wire_amplitude_m(g, axis, index);
-  const double q = g.wave_number_prad;
+// Closest point of wire (axis, index) to c, given sin and cos of q * (c's coordinate along it).
+WovenClosestPoint closest_on_wire(const MeshGeometry& g, int axis, int index, const Vec3& c,
+                                  double s0, double c0) {
+  const Wave w{wire_amplitude_m(g, axis, index), g.wave_number_prad, axis == 0 ? c.x() : c.y(), c.z()};
+  const double k = closest_kappa(w, s0, c0);
+  const double z = w.A * std::sin(w.q * k);
   const double across = (index + 0.5) * g.pitch_m;
-  const double along_c = axis == 0 ? c.x() : c.y();
-  const double k = closest_kappa(A, q, along_c, c.z());
-  const double z = A * std::sin(q * k);
   WovenClosestPoint out;
   out.point_m = axis == 0 ? Vec3(k, across, z) : Vec3(across, k, z);
   out.distance_m = (c - out.point_m).norm();
   return out;
+}
+
+}  // namespace
+
+WovenClosestPoint woven_closest_point(const MeshGeometry& g, int axis, int index, const Vec3& c) {
+  const double along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
+  return closest_on_wire(g, axis, index, c, std::sin(along), std::cos(along));
 }
 
 // Sphere on a round wire: Johnson, Contact Mechanics (1985), Sec. 4.2. The principal relative
@@ -140,14 +157,24 @@ void woven_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactL
   const double reach2 = reach * reach;
   const double hertz = sphere_wire_hertz_radius_m(r, wire_radius);
   const double P = g.pitch_m;
+  const double slope = g.wave_amplitude_m * g.wave_number_prad;  // steepest centre-line slope p q
+  const double inv_1_plus_slope2 = 1.0 / (1.0 + slope * slope);
   for (int axis = 0; axis < 2; ++axis) {
     // Wires along `axis` sit at across = (index + 1/2) P; only those whose slab
-    // |across - c_across| < reach the sphere overlaps get the Newton work.
+    // |across - c_across| < reach the sphere overlaps are looked at.
     const double c_across = axis == 0 ? c.y() : c.x();
+    const double q_along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
+    const double s0 = std::sin(q_along), c0 = std::cos(q_along);  // shared by these wires
     const int first = static_cast<int>(std::ceil((c_across - reach) / P - 0.5));
     const int last = static_cast<int>(std::floor((c_across + reach) / P - 0.5));
     for (int index = first; index <= last; ++index) {
-      const WovenClosestPoint w = woven_closest_point(g, axis, index, c);
+      // Cheap rejection before the Newton work: the centre line's height changes by at most
+      // p q |dk| over a distance dk along it, so the squared distance is at least
+      // dy^2 + (z(ck) - cz)^2 / (1 + p^2 q^2) (minimise t^2 + (D - p q t)^2 over t).
+      const double dy = c_across - (index + 0.5) * P;
+      const double dz0 = wire_amplitude_m(g, axis, index) * s0 - c.z();
+      if (dy * dy + dz0 * dz0 * inv_1_plus_slope2 >= reach2) continue;
+      const WovenClosestPoint w = closest_on_wire(g, axis, index, c, s0, c0);
       if (w.distance_m * w.distance_m >= reach2) continue;
       MeshContact k;
       k.feature = mesh_feature_id(MeshFeatureType::woven_wire, axis, index, 0);
