@@ -1,0 +1,40 @@
+# render: the off-screen renderer (snapshots and plots to images), OpenGL 3.3 core through an
+# OSMesa or EGL surfaceless context. Added by the top-level file when one of them and stb exist.
+file(GLOB SIEVELAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB SIEVELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+
+# The shaders become string literals in the binary, so that it runs from any folder.
+set(SIEVELAB_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${SIEVELAB_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${SIEVELAB_EMBEDDED_SHADERS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SIEVELAB_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders/ into the renderer")
+
+add_library(sievelab_render STATIC ${SIEVELAB_RENDER_SOURCES} ${SIEVELAB_EMBEDDED_SHADERS})
+target_link_libraries(sievelab_render PUBLIC sievelab_core)
+target_include_directories(sievelab_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sievelab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+if(OSMESA_FOUND)
+  target_link_libraries(sievelab_render PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_OSMESA=1)
+endif()
+if(EGL_FOUND)
+  target_link_libraries(sievelab_render PRIVATE PkgConfig::EGL)
+  target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_EGL=1)
+endif()
+
+# The plot font (DejaVu Sans) is embedded at build time too (.incbin), so that plots have
+# text wherever the binary runs.
+find_file(SIEVELAB_FONT_FILE DejaVuSans.ttf
+          PATHS ${PROJECT_SOURCE_DIR}/assets/fonts /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF
+                /usr/share/fonts/dejavu /usr/local/share/fonts
+          NO_DEFAULT_PATH)
+if(SIEVELAB_FONT_FILE)
+  target_compile_definitions(sievelab_render PRIVATE SIEVELAB_FONT_FILE="${SIEVELAB_FONT_FILE}")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/embedded_font.cpp PROPERTIES OBJECT_DEPENDS ${SIEVELAB_FONT_FILE})
+else()
+  message(WARNING "sievelab: DejaVuSans.ttf not found - plots will have no text (install fonts-dejavu-core)")
+endif()

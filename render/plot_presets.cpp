@@ -1,0 +1,52 @@
+#include "render/plot_presets.hpp"
+
+namespace sievelab {
+namespace {
+
+template <class Value>
+PlotSpec time_plot(const std::vector<RunCurve>& runs, std::string title, std::string y_label, Value value) {
+  PlotSpec spec;
+  spec.title = std::move(title);
+  spec.x_label = "time t (s)";
+  spec.y_label = std::move(y_label);
+  int colour = 0;
+  for (const RunCurve& run : runs) {
+    PlotSeries s;
+    s.name = run.name;
+    s.previous = run.previous;
+    s.colour = run.previous ? PlotColour{0.6f, 0.6f, 0.6f, 1} : series_colour(colour++);
+    for (const Sample& sample : run.samples) {
+      s.xs.push_back(sample.t_s);
+      s.ys.push_back(value(sample));
+    }
+    spec.series.push_back(std::move(s));
+  }
+  return spec;
+}
+
+}  // namespace
+
+PlotColour series_colour(int k) {
+  // Okabe & Ito (2008), "Color Universal Design", without black and yellow (weak on white).
+  static const PlotColour colours[] = {{0.000f, 0.447f, 0.698f, 1}, {0.835f, 0.369f, 0.000f, 1},
+                                       {0.000f, 0.620f, 0.451f, 1}, {0.800f, 0.475f, 0.655f, 1},
+                                       {0.337f, 0.706f, 0.914f, 1}, {0.902f, 0.624f, 0.000f, 1}};
+  constexpr int n = sizeof colours / sizeof colours[0];
+  return colours[((k % n) + n) % n];
+}
+
+PlotSpec residue_time_plot(const std::vector<RunCurve>& runs, const std::string& title) {
+  PlotSpec spec = time_plot(runs, title, "residue R (-)", [](const Sample& s) { return s.residue; });
+  spec.y = {false, 0.0, 1.0};
+  return spec;
+}
+
+PlotSpec blocking_time_plot(const std::vector<RunCurve>& runs, const std::string& title) {
+  return time_plot(runs, title, "blocked apertures B (%)", [](const Sample& s) { return 100 * s.blocked_fraction; });
+}
+
+PlotSpec relative_velocity_plot(const std::vector<RunCurve>& runs, const std::string& title) {
+  return time_plot(runs, title, "v_large - v_small (m/s)", [](const Sample& s) { return s.rel_velocity_mps; });
+}
+
+}  // namespace sievelab

@@ -1,0 +1,30 @@
+// The three diagnostic plots of a screening run (DESIGN.md "Definitions"), one curve per run:
+// residue R(t), blocked apertures B(t) and the relative velocity of large and small
+// particles, as PlotSpecs for layout_plot / write_plot_png / the window.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/sim/snapshot.hpp"
+#include "render/plot_layout.hpp"
+
+namespace sievelab {
+
+struct RunCurve {
+  std::string name;             // legend entry, e.g. "F = 28 Hz, A = 1.5 mm"
+  std::vector<Sample> samples;  // in time order
+  bool previous = false;        // an earlier run: grey, behind
+};
+
+// Residue R (small particles still above the mesh / at t = 0) against time, y fixed to [0, 1].
+PlotSpec residue_time_plot(const std::vector<RunCurve>& runs, const std::string& title = "Residue of small particles");
+// Blocked apertures in percent of the countable ones against time (the paper's Fig. 13).
+PlotSpec blocking_time_plot(const std::vector<RunCurve>& runs, const std::string& title = "Mesh blocking");
+// Mean vz of large minus small particles on the mesh, m/s, against time.
+PlotSpec relative_velocity_plot(const std::vector<RunCurve>& runs,
+                                const std::string& title = "Relative velocity, large - small");
+
+// Distinct colours for run k (Okabe & Ito's colour-blind-safe set, cycled).
+PlotColour series_colour(int k);
+
+}  // namespace sievelab

@@ -1,0 +1,40 @@
+// CPU-side triangle geometry of what is drawn besides the particles: the sieve as the
+// MeshGeometry describes it (woven wires as tubes along their undulating centre lines, plate
+// bars as boxes, a floor disc; bead chains as spheres for the impostor pass), the column wall
+// and the blocked-aperture highlights. All in the mesh frame (z from the mesh mid-plane at
+// rest); the renderer adds the vibration displacement with a model matrix.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh/mesh.hpp"
+
+namespace sievelab {
+
+struct TriangleMesh {
+  std::vector<float> vertices;         // (n x 6): position_m xyz, unit normal xyz
+  std::vector<std::uint32_t> indices;  // (m x 3) triangles
+
+  std::uint32_t add_vertex(const Eigen::Vector3f& position_m, const Eigen::Vector3f& normal);
+  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+  std::size_t vertex_count() const { return vertices.size() / 6; }
+};
+
+struct SieveModel {
+  TriangleMesh surface;                // wires / bars / floor
+  std::vector<Eigen::Vector4f> beads;  // bead mesh: centre_m xyz, radius_m
+};
+
+// The sieve within clip_radius_m of the axis (the column's inside), or nothing for kind none.
+SieveModel build_sieve_model(const MeshGeometry& mesh, double clip_radius_m);
+
+// Open cylinder wall of the column standing on the mesh mid-plane.
+TriangleMesh build_column_wall(double radius_m, double height_m, int segments = 96);
+
+// A flat square of side `side_m` centred on (x, y) at height z (facing up): an aperture's
+// highlight.
+void append_square(TriangleMesh& mesh, float x_m, float y_m, float z_m, float side_m);
+
+}  // namespace sievelab

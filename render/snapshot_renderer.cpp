@@ -1,0 +1,238 @@
+#include "render/snapshot_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/sim/snapshot.hpp"
+#include "render/gl_api.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/shader_program.hpp"
+#include "render/sieve_model.hpp"
+#include "render/sphere_batch.hpp"
+
+namespace sievelab {
+namespace {
+
+// Up and to the left of the camera (view space), so highlights fall off sphere centres.
+const Eigen::Vector3f kLightView = Eigen::Vector3f(-0.35f, 0.45f, 1.0f).normalized();
+
+bool same_geometry(const MeshGeometry& a, const MeshGeometry& b) {
+  return a.kind == b.kind && a.aperture_m == b.aperture_m && a.wire_m == b.wire_m &&
+         a.bead_diameter_m == b.bead_diameter_m && a.pitch_m == b.pitch_m && a.top_z_m == b.top_z_m &&
+         a.bottom_z_m == b.bottom_z_m && a.column_radius_m == b.column_radius_m &&
+         a.wave_amplitude_m == b.wave_amplitude_m && a.wave_number_prad == b.wave_number_prad &&
+         a.beads_per_side == b.beads_per_side && a.bead_spacing_m == b.bead_spacing_m;
+}
+
+// Apertures count inside the column; draw the sieve out to its wall (or to the countable
+// circle without a column size).
+double mesh_clip_radius_m(const Snapshot& s) {
+  if (s.column_diameter_m > 0) return s.column_diameter_m / 2;
+  return s.mesh.column_radius_m > 0 ? s.mesh.column_radius_m : 0.1;
+}
+
+// The plane in view space: planes transform with the inverse transpose of the point map.
+Eigen::Vector4f plane_in_view(const Camera& camera) {
+  return camera.view.inverse().transpose() * camera.clip_plane_world;
+}
+
+}  // namespace
+
+struct SnapshotRenderer::Impl {
+  ShaderProgram sphere_program, surface_program;
+  SphereBatch particles, beads;
+  GpuMesh sieve, column, highlights;
+  OffscreenTarget target;
+  // What the static buffers were built for.
+  bool have_sieve = false;
+  MeshGeometry sieve_geometry;
+  double sieve_clip_m = 0, column_radius_m = 0, column_height_m = 0;
+  std::vector<SphereInstance> staging;
+  TriangleMesh highlight_staging;
+
+  void update_static(const Snapshot& s);
+  void update_particles(const Snapshot& s, const RenderOptions& o, const Camera& camera);
+  void set_camera(const ShaderProgram& p, const Camera& camera) const;
+  void draw_surface(const GpuMesh& mesh, const Camera& camera, const Eigen::Matrix4f& model,
+                    const Eigen::Vector4f& colour, bool lit) const;
+};
+
+void SnapshotRenderer::Impl::update_static(const Snapshot& s) {
+  const double clip = mesh_clip_radius_m(s);
+  if (!have_sieve || !same_geometry(s.mesh, sieve_geometry) || clip != sieve_clip_m) {
+    const SieveModel model = build_sieve_model(s.mesh, clip);
+    sieve.upload(model.surface);
+    std::vector<SphereInstance> bead_instances;
+    for (const Eigen::Vector4f& b : model.beads) bead_instances.push_back({b, Eigen::Vector3f::Zero()});
+    beads.upload(bead_instances, GL_STATIC_DRAW);  // coloured and displaced by uniforms
+    sieve_geometry = s.mesh;
+    sieve_clip_m = clip;
+    have_sieve = true;
+  }
+  const double radius = s.column_diameter_m / 2;
+  if (radius != column_radius_m || s.column_height_m != column_height_m) {
+    column.upload(build_column_wall(radius, s.column_height_m));
+    column_radius_m = radius;
+    column_height_m = s.column_height_m;
+  }
+}
+
+void SnapshotRenderer::Impl::update_particles(const Snapshot& s, const RenderOptions& o, const Camera& camera) {
+  const std::size_t n = std::min({s.x_m.size(), s.y_m.size(), s.z_m.size(), s.radius_m.size()});
+  // Heights count from the mesh top (the mid-plane for mesh kind none, whose top is -inf).
+  const float mesh_top_m = static_cast<float>((std::isfinite(s.mesh.top_z_m) ? s.mesh.top_z_m : 0.0) + s.mesh_z_m);
+  float speed_max = o.speed_max_mps, height_max = o.height_max_m;
+  if (o.colour_by == ColourBy::speed && speed_max <= 0) {
+    for (std::size_t i = 0; i < std::min(n, s.speed_mps.size()); ++i) speed_max = std::max(speed_max, s.speed_mps[i]);
+  }
+  if (o.colour_by == ColourBy::height && height_max <= 0) {
+    for (std::size_t i = 0; i < n; ++i) height_max = std::max(height_max, s.z_m[i] - mesh_top_m);
+  }
+  staging.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f centre(s.x_m[i], s.y_m[i], s.z_m[i]);
+    // The side cut drops the spheres whose centre lies on the cut-away side.
+    if (camera.clip_plane_world.dot(centre.homogeneous()) < 0) continue;
+    Eigen::Vector3f colour;
+    switch (o.colour_by) {
+      case ColourBy::size_class: {
+        const bool small = i < s.size_class.size() && s.size_class[i] == SizeClass::small;
+        colour = small ? o.palette.small_particle : o.palette.large_particle;
+        break;
+      }
+      case ColourBy::speed:
+        colour = sequential_colour(i < s.speed_mps.size() && speed_max > 0 ? s.speed_mps[i] / speed_max : 0);
+        break;
+      case ColourBy::height:
+        colour = sequential_colour(height_max > 0 ? (s.z_m[i] - mesh_top_m) / height_max : 0);
+        break;
+    }
+    staging.push_back({Eigen::Vector4f(centre.x(), centre.y(), centre.z(), s.radius_m[i]), colour});
+  }
+  particles.upload(staging);
+}
+
+void SnapshotRenderer::Impl::set_camera(const ShaderProgram& p, const Camera& camera) const {
+  p.use();
+  p.set("u_view", camera.view);
+  p.set("u_projection", camera.projection);
+  p.set("u_orthographic", camera.orthographic ? 1.0f : 0.0f);
+  p.set("u_light_view", kLightView);
+  p.set("u_clip_view", plane_in_view(camera));
+}
+
+void SnapshotRenderer::Impl::draw_surface(const GpuMesh& mesh, const Camera& camera, const Eigen::Matrix4f& model,
+                                          const Eigen::Vector4f& colour, bool lit) const {
+  set_camera(surface_program, camera);
+  surface_program.set("u_model", model);
+  surface_program.set("u_colour", colour);
+  surface_program.set("u_lit", lit ? 1.0f : 0.0f);
+  mesh.draw();
+}
+
+SnapshotRenderer::SnapshotRenderer() : impl_(std::make_unique<Impl>()) {}
+SnapshotRenderer::~SnapshotRenderer() = default;
+
+std::unique_ptr<SnapshotRenderer> SnapshotRenderer::create(std::string* error) {
+  if (!gl_functions_loaded()) {
+    if (error) *error = "SnapshotRenderer: no GL context (load the entry points first)";
+    return nullptr;
+  }
+  std::unique_ptr<SnapshotRenderer> r(new SnapshotRenderer());
+  if (!r->impl_->sphere_program.build("sphere.vert", "sphere.frag", error) ||
+      !r->impl_->surface_program.build("surface.vert", "surface.frag", error)) {
+    return nullptr;
+  }
+  return r;
+}
+
+Camera SnapshotRenderer::camera_for(const Snapshot& s, const RenderOptions& o, int width_px, int height_px) {
+  if (o.camera) return *o.camera;
+  return make_camera(o.view, scene_extent(s), static_cast<float>(width_px) / static_cast<float>(std::max(1, height_px)));
+}
+
+void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width_px, int height_px) {
+  Impl& m = *impl_;
+  const Camera camera = camera_for(s, o, width_px, height_px);
+  m.update_static(s);
+  m.update_particles(s, o, camera);
+  Eigen::Affine3f displacement(Eigen::Translation3f(0, 0, static_cast<float>(s.mesh_z_m)));
+  const Eigen::Matrix4f model = displacement.matrix();
+  const Eigen::Vector4f mesh_colour(o.palette.mesh.x(), o.palette.mesh.y(), o.palette.mesh.z(), 1);
+  const Eigen::Vector4f blocked(o.palette.blocked_aperture.x(), o.palette.blocked_aperture.y(),
+                                o.palette.blocked_aperture.z(), 1);
+
+  gl::Viewport(0, 0, width_px, height_px);
+  gl::ClearColor(o.palette.background.x(), o.palette.background.y(), o.palette.background.z(), 1);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+
+  // Opaque: the sieve, its beads, the particles.
+  m.draw_surface(m.sieve, camera, model, mesh_colour, true);
+  m.set_camera(m.sphere_program, camera);
+  m.sphere_program.set("u_offset_m", Eigen::Vector3f(0, 0, static_cast<float>(s.mesh_z_m)));
+  m.sphere_program.set("u_uniform_colour", mesh_colour);
+  m.beads.draw();
+  m.sphere_program.set("u_offset_m", Eigen::Vector3f::Zero().eval());
+  m.sphere_program.set("u_uniform_colour", Eigen::Vector4f::Zero().eval());
+  m.particles.draw();
+
+  // Blocked apertures: squares filling the clear opening at the mesh mid-plane.
+  m.highlight_staging = {};
+  const float side = static_cast<float>(s.mesh.aperture_m);
+  for (const ApertureState& a : s.apertures) {
+    if (a.blocked) append_square(m.highlight_staging, a.centre_x_m, a.centre_y_m, 0, side);
+  }
+  m.highlights.upload(m.highlight_staging, GL_STREAM_DRAW);
+  m.draw_surface(m.highlights, camera, model, blocked, false);
+
+  // Translucent: the column wall (inside far half, then the near half fainter), without
+  // writing depth so that it hides nothing behind it.
+  gl::Enable(GL_BLEND);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl::DepthMask(GL_FALSE);
+  if (o.show_column && s.column_enabled && !m.column.empty()) {
+    gl::Enable(GL_CULL_FACE);
+    gl::CullFace(GL_BACK);  // the wall's triangles wind counter-clockwise seen from inside
+    m.draw_surface(m.column, camera, model, o.palette.column, true);
+    gl::CullFace(GL_FRONT);
+    Eigen::Vector4f near_half = o.palette.column;
+    near_half.w() *= 0.4f;
+    m.draw_surface(m.column, camera, model, near_half, true);
+    gl::Disable(GL_CULL_FACE);
+  }
+  if (o.view == ViewPreset::top && !o.camera && o.blocked_overlay_in_top_view && !m.highlights.empty()) {
+    gl::Disable(GL_DEPTH_TEST);
+    Eigen::Vector4f overlay = blocked;
+    overlay.w() = 0.6f;
+    m.draw_surface(m.highlights, camera, model, overlay, false);
+    gl::Enable(GL_DEPTH_TEST);
+  }
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+}
+
+bool SnapshotRenderer::render(const Snapshot& s, const RenderOptions& o, int width_px, int height_px, RgbaImage& out,
+                              std::string* error) {
+  if (!impl_->target.ensure(width_px, height_px, o.samples, error)) return false;
+  impl_->target.bind_for_drawing();
+  draw(s, o, width_px, height_px);
+  out = impl_->target.read_back();
+  return true;
+}
+
+bool write_snapshot_png(SnapshotRenderer& renderer, const Snapshot& snapshot, const RenderOptions& options,
+                        int width_px, int height_px, const std::string& path, std::string* error) {
+  RgbaImage image;
+  return renderer.render(snapshot, options, width_px, height_px, image, error) && write_png(image, path, error);
+}
+
+}  // namespace sievelab

@@ -1,0 +1,69 @@
+// Draws one sievelab::Snapshot (never the simulation's live state): the particles as ray-cast
+// sphere impostors, the sieve as it is (woven tubes / plate bars / beads / floor) displaced by
+// the vibration, the column as a translucent wall, and the blocked apertures as red squares
+// filling their openings (the paper's Figs. 11-12).
+//
+//   auto context = create_offscreen_context();               // or the window's own context
+//   auto renderer = SnapshotRenderer::create(&error);        // needs a current context
+//   RgbaImage image;
+//   renderer->render(snapshot, options, 1280, 720, image);   // off-screen, rows from the top
+//   write_snapshot_png(*renderer, snapshot, options, 1280, 720, "frame.png");
+//
+// A window draws straight into its own framebuffer with draw().
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "render/camera.hpp"
+#include "render/colour_map.hpp"
+#include "render/image.hpp"
+
+namespace sievelab {
+
+struct Snapshot;
+
+struct RenderOptions {
+  ViewPreset view = ViewPreset::oblique;
+  std::optional<Camera> camera;        // overrides the preset (a window's orbit camera)
+  ColourBy colour_by = ColourBy::size_class;
+  float speed_max_mps = 0;             // top of the speed scale; 0: the snapshot's fastest
+  float height_max_m = 0;              // top of the height scale above the mesh; 0: the highest
+  bool show_column = true;             // when the snapshot has one
+  // In the top view, paint the blocked apertures again over the bed (translucent), so that
+  // the blocking map reads even where the blocking particle hides its aperture.
+  bool blocked_overlay_in_top_view = true;
+  int samples = 4;                     // multisampling of render() (0: none)
+  Palette palette;
+};
+
+class SnapshotRenderer {
+ public:
+  // Builds the shaders and buffers in the current context (entry points loaded, e.g. by
+  // create_offscreen_context). Returns nullptr with the reason in *error.
+  static std::unique_ptr<SnapshotRenderer> create(std::string* error = nullptr);
+  ~SnapshotRenderer();
+  SnapshotRenderer(const SnapshotRenderer&) = delete;
+  SnapshotRenderer& operator=(const SnapshotRenderer&) = delete;
+
+  // The camera a frame of this size uses (options.camera, or the preset over the snapshot).
+  static Camera camera_for(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px);
+
+  // Clears and draws into the framebuffer bound now, in viewport (0, 0, width, height).
+  void draw(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px);
+
+  // Draws off-screen and reads the frame back (RGBA, rows from the top, opaque).
+  bool render(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px,
+              RgbaImage& out, std::string* error = nullptr);
+
+ private:
+  SnapshotRenderer();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// render() then write_png().
+bool write_snapshot_png(SnapshotRenderer& renderer, const Snapshot& snapshot, const RenderOptions& options,
+                        int width_px, int height_px, const std::string& path, std::string* error = nullptr);
+
+}  // namespace sievelab

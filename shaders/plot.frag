@@ -1,0 +1,13 @@
+// One texture for everything: the font atlas, whose texel (0, 0) is opaque white so that
+// solid geometry samples full coverage (the trick ImGui uses).
+#version 330 core
+in vec2 v_uv;
+in vec4 v_colour;
+
+uniform sampler2D u_atlas;     // single channel coverage
+
+out vec4 o_colour;
+
+void main() {
+  o_colour = vec4(v_colour.rgb, v_colour.a * texture(u_atlas, v_uv).r);
+}

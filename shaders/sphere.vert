@@ -1,0 +1,33 @@
+// Sphere impostor, vertex stage: one camera-facing quad per sphere instance, placed at the
+// sphere's front (its point nearest the camera along the view axis) and made large enough to
+// hold the silhouette; the fragment stage ray-casts the true sphere inside it.
+#version 330 core
+layout(location = 0) in vec2 a_corner;           // quad corner in [-1, 1]^2
+layout(location = 1) in vec4 a_centre_radius_m;  // world centre, radius
+layout(location = 2) in vec3 a_colour;
+
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform float u_orthographic;  // 1: parallel rays along -z of the view
+uniform vec3 u_offset_m;       // added to every centre (the beads move with the mesh)
+uniform vec4 u_uniform_colour; // w = 1: every sphere in this colour (beads), else a_colour
+
+out vec3 v_quad_view;          // the quad point, view space
+flat out vec3 v_centre_view;
+flat out float v_radius_m;
+flat out vec3 v_colour;
+
+void main() {
+  vec3 centre = (u_view * vec4(a_centre_radius_m.xyz + u_offset_m, 1.0)).xyz;
+  float r = a_centre_radius_m.w;
+  // On the view axis the silhouette cone cuts the front plane in a circle of radius
+  // r sqrt((D - r) / (D + r)) < r; off axis (our cameras stay within ~25 degrees of it) the
+  // cut is an ellipse a little wider, hence the 1.3 margin. Parallel rays need r exactly.
+  float half_size = u_orthographic > 0.5 ? 1.02 * r : 1.3 * r;
+  vec3 quad = centre + vec3(a_corner * half_size, r);
+  v_quad_view = quad;
+  v_centre_view = centre;
+  v_radius_m = r;
+  v_colour = u_uniform_colour.w > 0.5 ? u_uniform_colour.rgb : a_colour;
+  gl_Position = u_projection * vec4(quad, 1.0);
+}
