@@ -1,0 +1,51 @@
+# app: the faces over the core. The `sievelab` command line is headless (no GLFW, no ImGui);
+# the window (sievelab-gui) lives under app/gui and is added at the end of this file.
+
+find_package(nlohmann_json 3 REQUIRED)
+find_path(SIEVELAB_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)   # libtomlplusplus-dev (header-only use)
+find_path(SIEVELAB_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)      # libcli11-dev
+
+# Everything of the command line but main(): scene files, the run loop, the output writers.
+# Linked by tests/app (app_tests) and by the window, which loads and saves scenes too.
+add_library(sievelab_app_lib STATIC
+  number_format.cpp
+  scene_keys.cpp
+  scene_file.cpp
+  scene_writer.cpp
+  scene_consistency.cpp
+  presets.cpp
+  csv_outputs.cpp
+  summary_json.cpp
+  progress.cpp
+  frame_hook.cpp
+  run_command.cpp
+  info_commands.cpp)
+target_include_directories(sievelab_app_lib PUBLIC ${PROJECT_SOURCE_DIR} ${SIEVELAB_TOMLPP_INCLUDE_DIR})
+target_link_libraries(sievelab_app_lib PUBLIC sievelab_core PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(sievelab_app_lib
+  PUBLIC SIEVELAB_VERSION="${PROJECT_VERSION}"
+  PRIVATE SIEVELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+# Frames and video (--frames, --video) are served by the off-screen renderer when it is built.
+if(TARGET sievelab_render)
+  target_compile_definitions(sievelab_app_lib PUBLIC SIEVELAB_HAVE_RENDER)
+  target_link_libraries(sievelab_app_lib PUBLIC sievelab_render)
+endif()
+
+if(SIEVELAB_BUILD_APP)
+  add_executable(sievelab main.cpp)
+  target_include_directories(sievelab PRIVATE ${SIEVELAB_CLI11_INCLUDE_DIR})
+  target_link_libraries(sievelab PRIVATE sievelab_app_lib)
+
+  include(GNUInstallDirs)
+  install(TARGETS sievelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # presets.cpp looks for <exe>/../share/sievelab/scenes
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sievelab/scenes
+          FILES_MATCHING PATTERN "*.toml")
+endif()
+
+# ---- GUI (sievelab-gui): owned by the window's engineer --------------------------------------
+# The window needs GLFW and ImGui; app/gui/CMakeLists.txt defines the target `sievelab-gui`
+# (it may link sievelab_app_lib for loading and saving scenes).
+if(SIEVELAB_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,71 @@
+// sievelab: the command line. Flags are parsed here; the work is in run_command.cpp and
+// info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
+#include <CLI/CLI.hpp>
+
+#include "app/info_commands.hpp"
+#include "app/run_command.hpp"
+
+namespace {
+
+void add_scene_arguments(CLI::App& command, std::string& scene, std::vector<std::string>& sets) {
+  command.add_option("scene", scene, "a scene file (TOML) or a preset name (see `sievelab presets`)")->required();
+  command.add_option("--set", sets, "override a scene key: --set section.key=value (value in TOML; repeatable)")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sievelab;
+  CLI::App app{"sievelab: DEM simulation of vertical vibratory screening (glass spheres on a woven, plate or "
+               "bead sieve)"};
+  app.set_version_flag("--version", std::string("sievelab ") + SIEVELAB_VERSION);
+  app.require_subcommand(1);
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scene: settle the bed, vibrate, write the outputs to --out");
+  add_scene_arguments(*run_cmd, run.scene, run.sets);
+  run_cmd->add_option("--out", run.out_dir, "output folder (timeseries.csv, blocking.csv, apertures.csv, "
+                                            "particles.csv, summary.json)")
+      ->required();
+  run_cmd->add_option("--threads", run.threads, "threads of the force loop (0: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->default_val(0);
+  run_cmd->add_flag("--allow-unstable", run.allow_unstable, "run a dt above the critical time step (warns)");
+  run_cmd->add_flag("--force", run.force, "write into a non-empty --out folder (replaces a previous run's outputs)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress output");
+  auto* pictures = run_cmd->add_option_group("pictures", "frames and video (need the off-screen renderer)");
+  pictures->add_option("--frames", run.frames.frames_dir, "write PNG frames of the bed into this folder");
+  pictures->add_option("--frame-every", run.frames.frame_every_s, "simulated seconds between frames "
+                                                                  "(default: output.every_s)");
+  pictures->add_option("--size", run.frames.size, "frame size WIDTHxHEIGHT in pixels")->default_val("1280x720");
+  pictures->add_option("--view", run.frames.view, "camera preset of the renderer")->default_val("side");
+  pictures->add_option("--video", run.frames.video_file, "assemble the frames into this video file");
+
+  std::string check_scene;
+  std::vector<std::string> check_sets;
+  bool check_print = false;
+  CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and its overrides without running it");
+  add_scene_arguments(*check_cmd, check_scene, check_sets);
+  check_cmd->add_flag("--print", check_print, "print the resolved scene (every key) as TOML");
+
+  CLI::App* presets_cmd = app.add_subcommand("presets", "list the preset scenes");
+  CLI::App* keys_cmd = app.add_subcommand("keys", "list every scene key with its allowed range and default");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  if (run_cmd->parsed()) return run_command(run);
+  if (check_cmd->parsed()) return check_command(check_scene, check_sets, check_print);
+  if (presets_cmd->parsed()) return presets_command();
+  if (keys_cmd->parsed()) return keys_command();
+  return kExitBadInput;
+}

@@ -1,0 +1,14 @@
+// Numbers as text: the shortest decimal that reads back to the same double (std::to_chars),
+// so CSV, JSON-adjacent text and saved scenes lose no bits and carry no noise digits.
+#pragma once
+#include <string>
+
+namespace sievelab {
+
+// Shortest round-trip form: 0.01, 1e-05, 28, -0, inf, nan.
+std::string format_number(double x);
+std::string format_number(float x);  // shortest for a float: 0.010625, not 0.010625000186264515
+// The same, but always a TOML float: "28" becomes "28.0" (TOML would read "28" as an integer).
+std::string format_toml_float(double x);
+
+}  // namespace sievelab

@@ -1,0 +1,267 @@
+#include "app/run_command.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "app/csv_outputs.hpp"
+#include "app/number_format.hpp"
+#include "app/presets.hpp"
+#include "app/progress.hpp"
+#include "app/scene_file.hpp"
+#include "app/summary_json.hpp"
+#include "core/sim/simulation.hpp"
+
+namespace sievelab {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string>& run_output_files() {
+  static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "apertures.csv", "particles.csv",
+                                              "summary.json"};
+  return files;
+}
+
+namespace {
+
+// Ctrl-C asks the loop to stop between two steps; the outputs are then closed properly.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted.store(false);
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// An existing non-empty folder is never written into without --force; with it, only the files
+// a run writes are replaced (nothing else in the folder is touched).
+void check_out_dir(const fs::path& dir, bool force) {
+  if (dir.empty()) throw UsageError("--out DIR is required");
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw UsageError("--out " + dir.string() + ": exists and is not a folder");
+  if (!fs::is_empty(dir, ec) && !force)
+    throw UsageError("--out " + dir.string() + ": folder is not empty; refusing to overwrite it (use --force to "
+                     "replace the outputs of a previous run there)");
+}
+
+void prepare_out_dir(const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const std::string& name : run_output_files()) fs::remove(dir / name);
+}
+
+// The CSV files of a run, written sample by sample.
+class RunOutputs {
+ public:
+  RunOutputs(const fs::path& dir, bool particles)
+      : timeseries_(dir / "timeseries.csv", kTimeseriesHeader), blocking_(dir / "blocking.csv", kBlockingHeader) {
+    if (particles) particles_.emplace(dir / "particles.csv", kParticlesHeader);
+  }
+
+  Sample record(Simulation& sim) {  // sample() updates the blocking map first
+    Sample s = sim.sample();
+    timeseries_.add_line(timeseries_line(s));
+    append_blocking(blocking_, s.t_s, sim.apertures());
+    if (particles_) {
+      append_particles(*particles_, s.t_s, sim.particle_rows());
+      particles_->flush();
+    }
+    blocking_.flush();
+    timeseries_.flush();
+    return s;
+  }
+
+ private:
+  CsvFile timeseries_;
+  CsvFile blocking_;
+  std::optional<CsvFile> particles_;
+};
+
+std::string stop_text(const StabilityError& e) {
+  std::string text = "stopped at step " + std::to_string(e.step());
+  text += e.particle_id() >= 0 ? ", particle " + std::to_string(e.particle_id()) : ", no single particle";
+  return text + ": " + e.what();
+}
+
+void note_stop(RunSummary& summary, const StabilityError& e) {
+  summary.partial = true;
+  summary.stopped = e.what();
+  summary.stopped_step = e.step();
+  summary.stopped_particle = e.particle_id();
+}
+
+// Vibrates to duration_s, sampling every every_s: at the first step at or past k * every_s
+// (within half a step, so that a dt dividing every_s samples exactly on the grid).
+// Returns false when interrupted (Ctrl-C). Throws StabilityError.
+bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink* frames, RunSummary& summary,
+             ProgressReporter& progress) {
+  const double dt_s = sim.time_step().dt_s;
+  const double every_s = scene.output.every_s;
+  const double end_s = scene.time.duration_s - 0.5 * dt_s;
+  const std::uint64_t first_step = sim.step_count();
+  const auto step_start = Clock::now();
+  const auto account = [&] {
+    summary.steps = sim.step_count() - first_step;
+    summary.sim_time_s = sim.time_s();
+    summary.step_wall_time_s = seconds_since(step_start);
+  };
+  const auto record = [&] {
+    summary.final_sample = outputs.record(sim);
+    ++summary.samples;
+  };
+  record();  // t = 0
+  std::uint64_t next_sample = 1;
+  bool recorded_last = true;
+  try {
+    while (sim.time_s() < end_s) {
+      if (g_interrupted.load()) {
+        account();
+        return false;
+      }
+      sim.step();
+      recorded_last = false;
+      if (frames) frames->after_step(sim);
+      if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
+        record();
+        recorded_last = true;
+        next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+      }
+      progress.update(sim.time_s(), sim.step_count() - first_step);
+    }
+  } catch (const StabilityError&) {
+    account();  // the summary tells how far it got
+    throw;
+  }
+  if (!recorded_last) record();  // the end, when duration_s is not a multiple of every_s
+  account();
+  progress.finish(sim.time_s(), summary.steps);
+  return true;
+}
+
+void fill_from_scene(RunSummary& summary, const LoadedScene& loaded, const RunOptions& options) {
+  summary.scene_name = loaded.scene.name;
+  summary.scene_source = loaded.source;
+  summary.overrides = options.sets;
+  summary.duration_s = loaded.scene.time.duration_s;
+  summary.every_s = loaded.scene.output.every_s;
+}
+
+void fill_from_simulation(RunSummary& summary, const Simulation& sim) {
+  summary.threads = sim.threads();
+  summary.time_step = sim.time_step();
+  summary.warnings = sim.warnings();
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  const auto start = Clock::now();
+  LoadedScene loaded;
+  std::unique_ptr<FrameSink> frames;
+  try {
+    loaded = load_scene_file(resolve_scene_argument(options.scene), options.sets);
+    frames = make_frame_sink(options.frames, loaded.scene.output.every_s);
+    check_out_dir(options.out_dir, options.force);
+  } catch (const std::exception& e) {  // SceneFileError, UsageError
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    return kExitBadInput;
+  }
+  const fs::path dir = options.out_dir;
+  RunSummary summary;
+  fill_from_scene(summary, loaded, options);
+  const auto finish = [&](int status) {
+    summary.wall_time_s = seconds_since(start);
+    try {
+      write_summary(dir / "summary.json", summary);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sievelab run: %s\n", e.what());
+      return status == kExitOk ? 1 : status;
+    }
+    return status;
+  };
+
+  std::optional<Simulation> sim;
+  try {
+    SimulationOptions sim_options;
+    sim_options.threads = options.threads;
+    sim_options.allow_unstable = options.allow_unstable;
+    sim.emplace(loaded.scene, sim_options);
+  } catch (const SceneError& e) {  // the scene is valid TOML in range but the physics cannot run it
+    std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
+    return kExitBadInput;
+  } catch (const StabilityError& e) {  // dt above the critical step
+    std::fprintf(stderr, "sievelab run: %s\n", stop_text(e).c_str());
+    note_stop(summary, e);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    return finish(kExitStability);
+  }
+  fill_from_simulation(summary, *sim);
+  for (const std::string& w : summary.warnings) std::fprintf(stderr, "sievelab run: warning: %s\n", w.c_str());
+
+  ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, loaded.scene.time.duration_s);
+  const TimeStepReport& ts = sim->time_step();
+  progress.message("sievelab run: " + loaded.scene.name + " (" + loaded.source + "), dt " + format_number(ts.dt_s) +
+                   " s (critical " + format_number(ts.critical_s) + " s), " + std::to_string(sim->particle_count()) +
+                   " particles, " + std::to_string(sim->threads()) + " thread(s) -> " + dir.string());
+  InterruptGuard interrupt_guard;
+  try {
+    prepare_out_dir(dir);
+    RunOutputs outputs(dir, loaded.scene.output.particles);
+    const auto settle_start = Clock::now();
+    sim->settle();
+    summary.settle_wall_time_s = seconds_since(settle_start);
+    write_apertures(dir / "apertures.csv", sim->apertures());
+    const bool complete = vibrate(*sim, loaded.scene, outputs, frames.get(), summary, progress);
+    if (frames) frames->finish();
+    summary.energy = sim->energy();
+    if (!complete) {
+      summary.partial = true;
+      summary.stopped = "interrupted";
+      progress.message("sievelab run: interrupted at t = " + format_number(sim->time_s()) +
+                       " s; the outputs so far are in " + dir.string());
+      return finish(kExitInterrupted);
+    }
+  } catch (const StabilityError& e) {
+    std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
+    note_stop(summary, e);
+    return finish(kExitStability);
+  } catch (const std::exception& e) {  // I/O: a full disk, a folder that vanished
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    summary.partial = true;
+    summary.stopped = e.what();
+    return finish(1);
+  }
+  char done[160];
+  std::snprintf(done, sizeof done, "sievelab run: %llu steps in %.1f s (%.0f steps/s, rtf %.3g), final residue %.4g",
+                static_cast<unsigned long long>(summary.steps), summary.step_wall_time_s, summary.steps_per_second(),
+                summary.real_time_factor(), summary.final_sample ? summary.final_sample->residue : 1.0);
+  progress.message(done);
+  return finish(kExitOk);
+}
+
+}  // namespace sievelab
