@@ -17,7 +17,7 @@ usage: $(basename "$0") [options]
   --scene floor|plate   solid vibrating floor, or the plate-sieve STL (LIGGGHTS only)  [floor]
   --ranks N             MPI ranks (mpirun when N > 1)                                   [1]
   --scale K             K x 844 particles, column area x K (1, 10, 100)                 [1]
-  --reps R              independent runs (settle + timed each); a median line follows   [1]
+  --reps R              independent runs (settle + timed each); median + min lines follow [1]
   --timed-s T           simulated seconds of vibration that are timed                   [0.2]
   --dt-s DT             time step                                                       [1e-5]
   --column static|moving  column wall standing still, or vibrating with the floor       [static]
@@ -74,10 +74,12 @@ peer_common_vars() {
     -var settle_max_chunks "$settle_max_chunks" -var settle_ke_j "$settle_ke_j")
 }
 
-# launch CMD... on $ranks ranks
+# launch CMD... on $ranks ranks. Open MPI busy-polls while a rank waits; on this shared
+# 2-core machine that turns any other job into a many-fold slowdown, so ranks yield when
+# idle (mpi_yield_when_idle), and are not bound to cores.
 peer_launch() {
   if [ "$ranks" -gt 1 ]; then
-    mpirun --allow-run-as-root -np "$ranks" "$@"
+    mpirun --allow-run-as-root --bind-to none --mca mpi_yield_when_idle 1 -np "$ranks" "$@"
   else
     "$@"
   fi
@@ -110,9 +112,11 @@ peer_result() {
     }' "$log"
 }
 
-# peer_median: read result lines on stdin, print the line whose wall_s is the median,
-# tagged stat=median_of_R (R = number of lines)
-peer_median() {
+# peer_summary: read result lines on stdin, print the line whose wall_s is the median and
+# the one whose wall_s is the least, tagged stat=median_of_R / stat=min_of_R. On a shared
+# machine other jobs only ever add time, so the least is the best estimate of the code's own
+# speed; the median is the typical run.
+peer_summary() {
   awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^wall_s=/) { split($i, kv, "="); w[NR] = kv[2] }
          line[NR] = $0 }
        END {
@@ -121,6 +125,8 @@ peer_median() {
            if (w[idx[j]] < w[idx[i]]) { t = idx[i]; idx[i] = idx[j]; idx[j] = t }
          m = line[idx[int((n + 1) / 2)]]; sub(/ run=[^ ]*/, "", m)
          print m " stat=median_of_" n
+         m = line[idx[1]]; sub(/ run=[^ ]*/, "", m)
+         print m " stat=min_of_" n
        }'
 }
 

@@ -34,4 +34,4 @@ for rep in $(seq 1 "$reps"); do
     { echo "lmp failed; log: $log" >&2; keep=1; tail -20 "$log" >&2; exit 1; }
   peer_result lammps "$log" "$rep" | tee -a "$results"
 done
-if [ "$reps" -gt 1 ]; then peer_median < "$results"; fi
+if [ "$reps" -gt 1 ]; then peer_summary < "$results"; fi

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The LIGGGHTS side of the peer benchmark (issue 7): the bench scene in Debian's LIGGGHTS
 # 3.8 (/usr/bin/liggghts), settled first, then timed_s of vibration at dt_s, timed by
-# LIGGGHTS' own "Loop time" of that run alone. One result line per run, and a median line
+# LIGGGHTS' own "Loop time" of that run alone. One result line per run, and median and min lines
 # when --reps > 1. See bench/README-peers.md.
 #   bench/peers/run_liggghts.sh                          # floor, 844 particles, 1 rank
 #   bench/peers/run_liggghts.sh --ranks 2 --reps 3
@@ -47,4 +47,4 @@ for rep in $(seq 1 "$reps"); do
     { echo "liggghts failed; log: $log" >&2; keep=1; tail -20 "$log" >&2; exit 1; }
   peer_result liggghts "$log" "$rep" | tee -a "$results"
 done
-if [ "$reps" -gt 1 ]; then peer_median < "$results"; fi
+if [ "$reps" -gt 1 ]; then peer_summary < "$results"; fi
