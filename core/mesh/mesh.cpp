@@ -91,8 +91,12 @@ double largest_passing_diameter_m(const MeshGeometry& g) {
 
 ApertureIndex aperture_of(const MeshGeometry& g, double x_m, double y_m) {
   if (!(g.pitch_m > 0)) return {};
-  return {static_cast<int>(std::floor(x_m / g.pitch_m + 0.5)),
-          static_cast<int>(std::floor(y_m / g.pitch_m + 0.5))};
+  // Clamped so that a wild coordinate (or NaN, mapped to 0) cannot overflow the int cast.
+  const auto index = [&](double v) {
+    const double n = std::floor(v / g.pitch_m + 0.5);
+    return n == n ? static_cast<int>(std::clamp(n, -1e9, 1e9)) : 0;
+  };
+  return {index(x_m), index(y_m)};
 }
 
 std::vector<ApertureIndex> countable_apertures(const MeshGeometry& g) {
@@ -151,6 +155,11 @@ double woven_centre_z_m(const MeshGeometry& g, int axis, int index, double kappa
 
 int mesh_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContact* out) {
   MeshContactList list(out);
+  // A centre that is not a number or beyond any column (the stability guard's business) has no
+  // mesh contacts; this also keeps the kernels' lattice index casts in range.
+  constexpr double kFar_m = 1e6;
+  if (!(std::abs(c.x()) < kFar_m && std::abs(c.y()) < kFar_m && std::abs(c.z()) < kFar_m && r > 0))
+    return 0;
   switch (g.kind) {
     case MeshKind::woven: woven_contacts(g, c, r, list); break;
     case MeshKind::plate: plate_contacts(g, c, r, list); break;

@@ -57,8 +57,31 @@ struct Wave {
   double A, q, ck, cz;
 };
 
+// sin and cos of q k_new from those of q k (in s, c), dk = k_new - k: a rotation by t = q dk,
+// by Taylor series while |t| < 0.1 (truncation error below t^11/11! = 3e-19), else by the
+// library. Most iterates after the first are a small step from the last, so this saves most of
+// the trigonometry of the iteration.
+inline void advance_phase(const Wave& w, double k_new, double dk, double& s, double& c) {
+  const double t = w.q * dk;
+  if (std::abs(t) < 0.1) {
+    const double t2 = t * t;
+    const double st = t * (1 - t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42 * (1 - t2 / 72))));
+    const double ct = 1 - t2 / 2 * (1 - t2 / 12 * (1 - t2 / 30 * (1 - t2 / 56 * (1 - t2 / 90))));
+    const double s_new = s * ct + c * st;
+    c = c * ct - s * st;
+    s = s_new;
+  } else {
+    s = std::sin(w.q * k_new);
+    c = std::cos(w.q * k_new);
+  }
+}
+
+struct Root {
+  double k, sin_qk;
+};
+
 // Root of g in [lo, hi] with g(lo) <= 0 <= g(hi), starting from k where sin(qk) = s, cos(qk) = c.
-double safeguarded_root(const Wave& w, double lo, double hi, double k, double s, double c) {
+Root safeguarded_root(const Wave& w, double lo, double hi, double k, double s, double c) {
   const double Aq = w.A * w.q, Aq2 = Aq * w.q, Aq3 = Aq2 * w.q;
   for (int it = 0; it < kMaxIterations; ++it) {
     const double dz = w.A * s - w.cz;
@@ -70,19 +93,21 @@ double safeguarded_root(const Wave& w, double lo, double hi, double k, double s,
       const double ddg = -3.0 * Aq * Aq2 * s * c - Aq3 * c * dz;
       const double denominator = 2.0 * dg * dg - g * ddg;
       const double step = denominator > 0 ? 2.0 * g * dg / denominator : g / dg;
-      if (std::abs(step) < kStepTolerance_m) return k - step;
+      if (std::abs(step) < kStepTolerance_m) {
+        advance_phase(w, k - step, -step, s, c);
+        return {k - step, s};
+      }
       if (k - step > lo && k - step < hi) next = k - step;
     }
-    if (hi - lo < kStepTolerance_m) return next;
+    if (hi - lo < kStepTolerance_m) return {next, std::sin(w.q * next)};
+    advance_phase(w, next, next - k, s, c);
     k = next;
-    s = std::sin(w.q * k);
-    c = std::cos(w.q * k);
   }
-  return k;
+  return {k, s};
 }
 
 // s0, c0: sin and cos of q ck (shared by all wires along one axis).
-double closest_kappa(const Wave& w, double s0, double c0) {
+Root closest_kappa(const Wave& w, double s0, double c0) {
   const double p = std::abs(w.A);
   const double reach = p + std::abs(w.cz);
   const double bracket = p * w.q * reach;
@@ -94,7 +119,8 @@ double closest_kappa(const Wave& w, double s0, double c0) {
   const double period = std::numbers::pi / w.q;
   const int steps = static_cast<int>(std::ceil(2.0 * bracket / (period / 16.0))) + 1;
   const double h = 2.0 * bracket / steps;
-  double best_k = w.ck, best_f = std::numeric_limits<double>::infinity();
+  Root best{w.ck, s0};
+  double best_f = std::numeric_limits<double>::infinity();
   double a = w.ck - bracket;
   double ga = g_at(a);
   for (int n = 1; n <= steps; ++n) {
@@ -102,15 +128,15 @@ double closest_kappa(const Wave& w, double s0, double c0) {
     const double gb = g_at(b);
     if (ga <= 0 && gb >= 0) {
       const double m = 0.5 * (a + b);
-      const double k = safeguarded_root(w, a, b, m, std::sin(w.q * m), std::cos(w.q * m));
-      const double dz = w.A * std::sin(w.q * k) - w.cz;
-      const double f = (k - w.ck) * (k - w.ck) + dz * dz;
-      if (f < best_f) { best_f = f; best_k = k; }
+      const Root root = safeguarded_root(w, a, b, m, std::sin(w.q * m), std::cos(w.q * m));
+      const double dz = w.A * root.sin_qk - w.cz;
+      const double f = (root.k - w.ck) * (root.k - w.ck) + dz * dz;
+      if (f < best_f) { best_f = f; best = root; }
     }
     a = b;
     ga = gb;
   }
-  return best_k;
+  return best;
 }
 
 inline double wire_amplitude_m(const MeshGeometry& g, int axis, int index) {
@@ -122,8 +148,8 @@ inline double wire_amplitude_m(const MeshGeometry& g, int axis, int index) {
 WovenClosestPoint closest_on_wire(const MeshGeometry& g, int axis, int index, const Vec3& c,
                                   double s0, double c0) {
   const Wave w{wire_amplitude_m(g, axis, index), g.wave_number_prad, axis == 0 ? c.x() : c.y(), c.z()};
-  const double k = closest_kappa(w, s0, c0);
-  const double z = w.A * std::sin(w.q * k);
+  const Root root = closest_kappa(w, s0, c0);
+  const double k = root.k, z = w.A * root.sin_qk;
   const double across = (index + 0.5) * g.pitch_m;
   WovenClosestPoint out;
   out.point_m = axis == 0 ? Vec3(k, across, z) : Vec3(across, k, z);
@@ -163,10 +189,11 @@ void woven_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactL
     // Wires along `axis` sit at across = (index + 1/2) P; only those whose slab
     // |across - c_across| < reach the sphere overlaps are looked at.
     const double c_across = axis == 0 ? c.y() : c.x();
-    const double q_along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
-    const double s0 = std::sin(q_along), c0 = std::cos(q_along);  // shared by these wires
     const int first = static_cast<int>(std::ceil((c_across - reach) / P - 0.5));
     const int last = static_cast<int>(std::floor((c_across + reach) / P - 0.5));
+    if (first > last) continue;
+    const double q_along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
+    const double s0 = std::sin(q_along), c0 = std::cos(q_along);  // shared by these wires
     for (int index = first; index <= last; ++index) {
       // Cheap rejection before the Newton work: the centre line's height changes by at most
       // p q |dk| over a distance dk along it, so the squared distance is at least

@@ -182,5 +182,19 @@ TEST(MeshGeometry, FloorPushesUpEverywhereAndNoneNever) {
   EXPECT_TRUE(countable_apertures(none).empty());
 }
 
+// A centre that is NaN or absurdly far (a blown-up particle, caught by the stability guard)
+// gets no contact and no out-of-range lattice index, from every kind.
+TEST(MeshGeometry, WildCentresHaveNoContacts) {
+  MeshContact out[kMaxMeshContacts];
+  for (MeshKind kind : kSieves) {
+    const MeshGeometry g = geometry(kind);
+    EXPECT_EQ(mesh_contacts(g, Vec3(std::nan(""), 0, 0), 0.005, out), 0);
+    EXPECT_EQ(mesh_contacts(g, Vec3(0, 1e300, 0), 0.005, out), 0);
+    const ApertureIndex a = aperture_of(g, std::nan(""), -1e300);
+    EXPECT_EQ(a.i, 0);
+    EXPECT_LE(a.j, 0);
+  }
+}
+
 }  // namespace
 }  // namespace sievelab
