@@ -97,8 +97,11 @@ void plate_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactL
       emit(list, mesh_feature_id(MeshFeatureType::plate_face, face, 0, 0), Vec3(0, 0, sign),
            r + to_face, Vec3(c.x(), c.y(), sign * h), r);
     } else {
-      const Vec3 n(u > 0 ? -dx / to_hole : dx / to_hole, v > 0 ? -dy / to_hole : dy / to_hole, 0);
       const int side = dx >= dy ? (u > 0 ? 0 : 1) : (v > 0 ? 2 : 3);
+      // On the wall's plane itself (to_hole = 0) the way out is straight into the hole.
+      const Vec3 n = to_hole > 0 ? Vec3(u > 0 ? -dx / to_hole : dx / to_hole,
+                                        v > 0 ? -dy / to_hole : dy / to_hole, 0)
+                                 : (side < 2 ? Vec3(u > 0 ? -1 : 1, 0, 0) : Vec3(0, v > 0 ? -1 : 1, 0));
       emit(list, mesh_feature_id(MeshFeatureType::plate_wall, side, cell.i, cell.j), n, r + to_hole,
            Vec3(c.x(), c.y(), z) - to_hole * n, r);
     }
