@@ -167,10 +167,10 @@ WovenClosestPoint woven_closest_point(const MeshGeometry& g, int axis, int index
 // Sphere on a round wire: Johnson, Contact Mechanics (1985), Sec. 4.2. The principal relative
 // radii of a sphere (radius r) on a cylinder (radius rc) are R' = r along the wire and
 // R'' = r rc / (r + rc) across it; the equivalent radius is Re = sqrt(R' R''). We use Re as the
-// Hertz radius of a circular contact and ignore Johnson's ellipticity correction factors
-// (F1, F2 of Fig. 4.4 differ from 1 by a few per cent for R'/R'' < 5, e.g. 4.3 for the paper's
-// 7 mm spheres on 2.125 mm wires), and the wire's gentle wave curvature along its length
-// (radius >= 1/(p q^2) = 10.8 mm, large against the wire's own 1.06 mm).
+// Hertz radius of a circular contact and ignore Johnson's correction factors for the contact's
+// ellipticity (near one for the moderately elongated contacts here, R'/R'' = 1 + r/rc = 4.3 for
+// the paper's 7 mm spheres on 2.125 mm wires, 5.9 for the 10.5 mm ones), and the wire's gentle
+// wave curvature along its length (radius >= 1/(p q^2) = 10.8 mm, against the wire's own 1.06 mm).
 double sphere_wire_hertz_radius_m(double r, double wire_radius_m) {
   return std::sqrt(r * (r * wire_radius_m / (r + wire_radius_m)));
 }
