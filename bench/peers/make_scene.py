@@ -9,6 +9,7 @@ One generator serves both peers so that they start from the same particles:
   make_scene.py plate  --radius-m R --out plate.stl           # square-hole plate sieve
   make_scene.py info   --scale K                              # column radius, counts, box
   make_scene.py lammps-law                                    # LAMMPS args matching LIGGGHTS
+  make_scene.py dump-to-toml --dump settled.1.dump --out bed.toml  # [[particle]] for sievelab
 
 The scene is DESIGN.md's: 563 x 10.5 mm + 281 x 7 mm glass spheres (2550 kg/m3) in a
 cylinder of diameter 0.20 m. --scale K multiplies both counts by K and the column's area by
@@ -250,9 +251,32 @@ def lammps_law(restitution=0.9, youngs_pa=6.68e7, poisson=0.3):
     return lo, x_gamma_t, wall_youngs_pa, wall_kt_pa
 
 
+def dump_to_toml(dump_path, out_path):
+    """A peer's settled state (write_dump custom: id type radius x y z vx vy vz omegax
+    omegay omegaz) as
+    sievelab [[particle]] tables (DESIGN.md), so sievelab can start from the same bed."""
+    with open(dump_path) as f:
+        lines = f.read().splitlines()
+    head = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
+    cols = lines[head].split()[2:]
+    rows = [dict(zip(cols, ln.split())) for ln in lines[head + 1:] if ln.strip()]
+    rows.sort(key=lambda r: int(r["id"]))
+    with open(out_path, "w") as out:
+        out.write(f"# {len(rows)} particles settled by a peer code ({dump_path})\n")
+        for r in rows:
+            out.write("[[particle]]\n"
+                      f"position_m = [{r['x']}, {r['y']}, {r['z']}]\n"
+                      f"velocity_mps = [{r['vx']}, {r['vy']}, {r['vz']}]\n"
+                      "angular_velocity_rps = [%s, %s, %s]\n"
+                      % (r.get("omegax", "0"), r.get("omegay", "0"), r.get("omegaz", "0")) +
+                      f"diameter_m = {2.0 * float(r['radius']):.6g}\n")
+    return len(rows)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=["bed", "floor", "column", "plate", "info", "lammps-law"])
+    ap.add_argument("what", choices=["bed", "floor", "column", "plate", "info", "lammps-law",
+                                     "dump-to-toml"])
     ap.add_argument("--scale", type=int, default=1, help="particle-count multiplier K (column area x K)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--radius-m", type=float, default=None, help="column radius (default: from --scale)")
@@ -261,6 +285,7 @@ def main():
     ap.add_argument("--z1-m", type=float, default=COLUMN_HEIGHT_M)
     ap.add_argument("--rows", type=int, default=1, help="column: rows of facets along z")
     ap.add_argument("--tiles", type=int, default=2, help="floor: squares per side")
+    ap.add_argument("--dump", default=None, help="dump-to-toml: the peer's settled.N.dump")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     radius_m = a.radius_m if a.radius_m is not None else column_radius_m(a.scale)
@@ -274,6 +299,9 @@ def main():
         return
     if a.out is None:
         ap.error("--out is required")
+    if a.what == "dump-to-toml":
+        print(f"dump-to-toml: {dump_to_toml(a.dump, a.out)} particles -> {a.out}")
+        return
     if a.what == "bed":
         bed = random_bed(a.scale, a.seed, a.z_floor_m)
         write_data(a.out, a.scale, bed)

@@ -85,13 +85,15 @@ peer_launch() {
   fi
 }
 
-# peer_result PEER LOG RUN_LABEL: print the machine-readable line of one run
+# peer_result PEER LOG RUN_LABEL CPU_FILE: print the machine-readable line of one run
+# (CPU_FILE: cpu_mark.sh's two marks around the timed run, rank 0's CPU seconds)
 peer_result() {
-  local peer="$1" log="$2" label="$3"
-  local load1
+  local peer="$1" log="$2" label="$3" cpu_file="$4"
+  local load1 cpu_s
   load1=$(cut -d' ' -f1 /proc/loadavg)
+  cpu_s=$(awk 'NR == 1 { a = $1 } NR == 2 { printf "%.3f", $1 - a }' "$cpu_file" 2>/dev/null || true)
   awk -v peer="$peer" -v scene="$scene" -v ranks="$ranks" -v column="$column" \
-      -v dt="$dt_s" -v label="$label" -v load1="$load1" -v scale="$scale" '
+      -v dt="$dt_s" -v label="$label" -v load1="$load1" -v scale="$scale" -v cpu="${cpu_s:-0}" '
     /^SETTLED/ { for (i = 2; i <= NF; i++) { split($i, kv, "="); settled[kv[1]] = kv[2] } }
     /^TIMED_BEGIN/ { timed = 1; nsamples = 0; atom_sum = 0; next }
     /^TIMED_END/ { timed = 0 }
@@ -104,11 +106,12 @@ peer_result() {
       mean_atoms = nsamples > 0 ? atom_sum / nsamples : atoms_end
       printf "peer=%s scene=%s n=%s scale=%s ranks=%s column=%s steps=%d dt_s=%g wall_s=%.4f " \
              "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f " \
-             "contacts_per_particle=%.3f settled_t_s=%s n_end=%d load1=%s%s\n",
+             "contacts_per_particle=%.3f settled_t_s=%s n_end=%d cpu_s=%s " \
+             "particle_steps_per_cpu_s=%.4g load1=%s%s\n",
         peer, scene, settled["atoms"], scale, ranks, column, steps, dt, wall,
         mean_atoms * steps / wall, steps * dt / wall, settled["mean_height_m"],
-        settled["contacts_per_particle"], settled["t_s"], atoms_end, load1,
-        label == "" ? "" : " run=" label
+        settled["contacts_per_particle"], settled["t_s"], atoms_end, cpu,
+        (cpu > 0 ? mean_atoms * steps / cpu : 0), load1, label == "" ? "" : " run=" label
     }' "$log"
 }
 

@@ -30,8 +30,8 @@ for rep in $(seq 1 "$reps"); do
       -var e_tsuji "$e_tsuji" -var x_gamma_t "$x_gamma_t" \
       -var wall_youngs_pa "$wall_youngs_pa" -var wall_kt_pa "$wall_kt_pa" \
       -var preroll_steps "$preroll_steps" \
-      -var dump_file "settled.${rep}.dump" ) ||
+      -var dump_file "settled.${rep}.dump" -var cpu_file "cpu.${rep}.txt" ) ||
     { echo "lmp failed; log: $log" >&2; keep=1; tail -20 "$log" >&2; exit 1; }
-  peer_result lammps "$log" "$rep" | tee -a "$results"
+  peer_result lammps "$log" "$rep" "$work/cpu.${rep}.txt" | tee -a "$results"
 done
 if [ "$reps" -gt 1 ]; then peer_summary < "$results"; fi

@@ -43,8 +43,8 @@ for rep in $(seq 1 "$reps"); do
       "${common_vars[@]}" -var deck_dir "${PEERS_DIR}/liggghts" \
       -var floor_stl floor.stl -var plate_stl plate.stl -var column_stl column.stl \
       -var plate_top_m "$plate_top_m" -var shutter_gap_m "$shutter_gap_m" \
-      -var dump_file "settled.${rep}.dump" > "$log.screen" 2>&1 ) ||
+      -var dump_file "settled.${rep}.dump" -var cpu_file "cpu.${rep}.txt" > "$log.screen" 2>&1 ) ||
     { echo "liggghts failed; log: $log" >&2; keep=1; tail -20 "$log" >&2; exit 1; }
-  peer_result liggghts "$log" "$rep" | tee -a "$results"
+  peer_result liggghts "$log" "$rep" "$work/cpu.${rep}.txt" | tee -a "$results"
 done
 if [ "$reps" -gt 1 ]; then peer_summary < "$results"; fi
