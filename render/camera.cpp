@@ -90,13 +90,13 @@ Camera make_camera(ViewPreset view, const SceneExtent& extent, float aspect) {
   const float r = extent.radius_m, h = extent.height_m;
   switch (view) {
     case ViewPreset::oblique: {
-      // From 35 degrees above the mesh plane, 40 degrees round from -y; aimed at the lower
-      // part of the column where the bed lies, far enough to hold the whole column.
-      const float fovy = 30 * kPi / 180, elevation = 35 * kPi / 180, azimuth = -40 * kPi / 180;
-      const Eigen::Vector3f target(0, 0, 0.3f * h);
-      const float bounding_m = std::sqrt(r * r + 0.7f * h * 0.7f * h);
+      // From 40 degrees above the mesh plane, 40 degrees round from -y, aimed low in the
+      // column where the bed lies: the frame holds the mesh and the lower part of the wall.
+      const float fovy = 30 * kPi / 180, elevation = 40 * kPi / 180, azimuth = -40 * kPi / 180;
+      const Eigen::Vector3f target(0, 0, 0.2f * h);
+      const float bounding_m = std::sqrt(r * r + 0.3f * h * 0.3f * h);
       const float fov_min = aspect >= 1 ? fovy : 2 * std::atan(std::tan(fovy / 2) * aspect);
-      const float distance_m = 1.05f * bounding_m / std::sin(fov_min / 2);
+      const float distance_m = 1.1f * bounding_m / std::sin(fov_min / 2);
       const Eigen::Vector3f direction(std::cos(elevation) * std::sin(azimuth), -std::cos(elevation) * std::cos(azimuth),
                                       std::sin(elevation));
       c.view = look_at(target + distance_m * direction, target, {0, 0, 1});
@@ -104,7 +104,7 @@ Camera make_camera(ViewPreset view, const SceneExtent& extent, float aspect) {
       break;
     }
     case ViewPreset::top: {
-      const float half_h = 1.05f * r / std::min(1.0f, aspect);
+      const float half_h = 1.08f * r / std::min(1.0f, aspect);
       const float eye_z = h + 1;
       c.view = look_at({0, 0, eye_z}, {0, 0, 0}, {0, 1, 0});
       c.projection = orthographic(half_h * aspect, half_h, 0.1f, eye_z - extent.bottom_z_m + 1);
@@ -113,7 +113,7 @@ Camera make_camera(ViewPreset view, const SceneExtent& extent, float aspect) {
     }
     case ViewPreset::side: {
       // Looking along +y at the y = 0 cut; the near half (y < 0) is clipped away.
-      const float bottom = extent.bottom_z_m - 0.02f * h, top = 1.02f * h;
+      const float bottom = extent.bottom_z_m - 0.05f * h, top = 1.02f * h;
       const float half_h = std::max(0.5f * (top - bottom), 1.05f * r / aspect);
       const float centre_z = 0.5f * (top + bottom);
       const float eye_y = -(r + 1);

@@ -30,7 +30,8 @@ struct SieveModel {
 // The sieve within clip_radius_m of the axis (the column's inside), or nothing for kind none.
 SieveModel build_sieve_model(const MeshGeometry& mesh, double clip_radius_m);
 
-// Open cylinder wall of the column standing on the mesh mid-plane.
+// Open cylinder wall of the column standing on the mesh mid-plane; its triangles wind
+// counter-clockwise seen from outside.
 TriangleMesh build_column_wall(double radius_m, double height_m, int segments = 96);
 
 // A flat square of side `side_m` centred on (x, y) at height z (facing up): an aperture's

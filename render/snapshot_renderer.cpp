@@ -194,19 +194,15 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   m.highlights.upload(m.highlight_staging, GL_STREAM_DRAW);
   m.draw_surface(m.highlights, camera, model, blocked, false);
 
-  // Translucent: the column wall (inside far half, then the near half fainter), without
-  // writing depth so that it hides nothing behind it.
+  // Translucent: the column wall, cut away towards the camera (only the far half, seen from
+  // inside, is drawn), without writing depth so that it hides nothing behind it.
   gl::Enable(GL_BLEND);
   gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl::DepthMask(GL_FALSE);
   if (o.show_column && s.column_enabled && !m.column.empty()) {
     gl::Enable(GL_CULL_FACE);
-    gl::CullFace(GL_BACK);  // the wall's triangles wind counter-clockwise seen from inside
+    gl::CullFace(GL_FRONT);  // the wall winds counter-clockwise seen from outside: keep the far half
     m.draw_surface(m.column, camera, model, o.palette.column, true);
-    gl::CullFace(GL_FRONT);
-    Eigen::Vector4f near_half = o.palette.column;
-    near_half.w() *= 0.4f;
-    m.draw_surface(m.column, camera, model, near_half, true);
     gl::Disable(GL_CULL_FACE);
   }
   if (o.view == ViewPreset::top && !o.camera && o.blocked_overlay_in_top_view && !m.highlights.empty()) {

@@ -1,6 +1,6 @@
 // Draws one sievelab::Snapshot (never the simulation's live state): the particles as ray-cast
 // sphere impostors, the sieve as it is (woven tubes / plate bars / beads / floor) displaced by
-// the vibration, the column as a translucent wall, and the blocked apertures as red squares
+// the vibration, the column as a translucent wall cut away towards the camera, and the blocked apertures as red squares
 // filling their openings (the paper's Figs. 11-12).
 //
 //   auto context = create_offscreen_context();               // or the window's own context
