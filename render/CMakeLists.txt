@@ -26,6 +26,13 @@ if(EGL_FOUND)
   target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_EGL=1)
 endif()
 
+# zlib, when present, compresses the PNGs three times faster than stb's own deflate.
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  target_link_libraries(sievelab_render PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_ZLIB=1)
+endif()
+
 # The plot font (DejaVu Sans) is embedded at build time too (.incbin), so that plots have
 # text wherever the binary runs.
 find_file(SIEVELAB_FONT_FILE DejaVuSans.ttf

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#define STBRP_STATIC  // static copies: ImGui carries stb too
 #define STB_RECT_PACK_IMPLEMENTATION
 #include <stb_rect_pack.h>
+#define STBTT_STATIC
 #define STB_TRUETYPE_IMPLEMENTATION
 #include <stb_truetype.h>
 
