@@ -109,7 +109,7 @@ int wall_hits(const World& w, std::size_t i, WallHit* hits) {
       hits[n++] = {kKeyColumn, Vec3(-p.x[i] / rho, -p.y[i] / rho, 0), overlap, r, vzm};
   }
   if (s.shutter_closed) {
-    const double overlap = (zm + model.mesh.top_z_m + model.shutter_gap_m) + r - p.z[i];
+    const double overlap = (zm + model.shutter_z_m) + r - p.z[i];
     if (overlap > 0) hits[n++] = {kKeyShutter, Vec3(0, 0, 1), overlap, r, vzm};
   }
   for (std::size_t k = 0; k < model.planes.size(); ++k) {
@@ -240,6 +240,8 @@ void sieve(World& w) {
       stop(w, p.id[i], "left the column through its side wall (overlap with the wall beyond half its radius)");
     if (p.z[i] > model.domain_top_m)
       stop(w, p.id[i], "left the domain upwards (z above " + std::to_string(model.domain_top_m) + " m)");
+    if (p.z[i] < model.domain_bottom_m)
+      stop(w, p.id[i], "left the domain downwards (z below " + std::to_string(model.domain_bottom_m) + " m, no mesh under it)");
     if (p.z[i] + p.radius[i] < below) {
       s.alive[i] = 0;
       removed = true;

@@ -95,6 +95,9 @@ World::World(const Scene& scene, const SimulationOptions& options) {
   }
   if (m.planes.size() > 16) throw SceneError("plane", "at most 16 [[plane]] walls are supported");
 
+  // with no mesh the shutter stands where the mesh would be
+  m.shutter_z_m = (std::isfinite(m.mesh.top_z_m) ? m.mesh.top_z_m : 0.0) + m.shutter_gap_m;
+
   // particles: explicit ones, or the generated bed above the closed shutter
   Particles& p = state.particles;
   double fall_height = 0;
@@ -110,28 +113,34 @@ World::World(const Scene& scene, const SimulationOptions& options) {
       add_particle(p, i, static_cast<std::uint32_t>(i), Vec3(e.position_m.data()), Vec3(e.velocity_mps.data()),
                    Vec3(e.angular_velocity_rps.data()), e.diameter_m, small ? SizeClass::small : SizeClass::large,
                    mat.density_kgpm3);
-      fall_height = std::max(fall_height, e.position_m[2] - 0.5 * e.diameter_m - m.mesh.top_z_m);
       if (small) ++state.small_initial;
     }
+    // fall height above the mesh, or above the lowest particle when there is no mesh
+    double floor_z = std::isfinite(m.mesh.top_z_m) ? m.mesh.top_z_m : 1e300;
+    if (!std::isfinite(m.mesh.top_z_m))
+      for (const auto& e : scene.particle) floor_z = std::min(floor_z, e.position_m[2] - 0.5 * e.diameter_m);
+    for (const auto& e : scene.particle)
+      fall_height = std::max(fall_height, e.position_m[2] - 0.5 * e.diameter_m - floor_z);
   } else {
     const double r_max = 0.5 * std::max(scene.particles.small_diameter_m, scene.particles.large_diameter_m);
     const double region = (m.column ? m.column_radius_m : 0.5 * ColumnSection{}.diameter_m) - 1.02 * r_max;
     if (region <= r_max)
       throw SceneError("column.diameter_m", "the column is too narrow for the particles");
-    const double base = m.mesh.top_z_m + m.shutter_gap_m + 1e-4;
+    const double base = m.shutter_z_m + 1e-4;
     const auto bed = generate_bed(scene.particles, region, base);
     p.resize(bed.size());
     for (std::size_t i = 0; i < bed.size(); ++i) {
       add_particle(p, i, static_cast<std::uint32_t>(i), Vec3(bed[i].x_m, bed[i].y_m, bed[i].z_m), Vec3::Zero(),
                    Vec3::Zero(), bed[i].diameter_m, bed[i].size_class, mat.density_kgpm3);
-      fall_height = std::max(fall_height, bed[i].z_m - m.mesh.top_z_m);
+      fall_height = std::max(fall_height, bed[i].z_m - m.shutter_z_m);
       if (bed[i].size_class == SizeClass::small) ++state.small_initial;
     }
     if (scene.particles.settle) state.shutter_closed = true;
   }
-  double z_top = scene.column.height_m;
-  for (std::size_t i = 0; i < p.size(); ++i) z_top = std::max(z_top, p.z[i]);
+  double z_top = scene.column.height_m, z_low = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) { z_top = std::max(z_top, p.z[i]); z_low = std::min(z_low, p.z[i]); }
   m.domain_top_m = z_top + 1.0 + fall_height;
+  m.domain_bottom_m = z_low - 10.0;
 
   m.time_step = time_step_report(m, p, fall_height);
   m.dt_s = m.time_step.dt_s;

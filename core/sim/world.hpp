@@ -43,8 +43,10 @@ struct Model {
   double column_radius_m = 0.1;
   std::vector<Plane> planes;
   double shutter_gap_m = 1e-3;       // shutter top above the mesh top while settling
+  double shutter_z_m = 0;            // shutter top surface (mesh frame)
   double overlap_limit = 0.2;        // guard: overlap / smaller radius
   double domain_top_m = 10;          // guard: particles above this have left the domain
+  double domain_bottom_m = -10;      // guard: or below this (no mesh under them)
   double large_diameter_m = 0;       // for small-at-bottom
   TimeStepReport time_step;
   int threads = 1;

@@ -44,7 +44,8 @@ void ThreadPool::parallel_for(std::size_t n, const std::function<void(std::size_
 }
 
 void ThreadPool::worker_loop(int index) {
-  unsigned seen = generation_.load(std::memory_order_acquire);
+  // generation starts at 0: a worker that starts late still sees every job (and the stop)
+  unsigned seen = 0;
   for (;;) {
     int spins = 0;
     unsigned now;

@@ -1,0 +1,94 @@
+// Whole-simulation facts: rolling without slip, determinism across runs and thread counts.
+#include "core/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/sim/world.hpp"
+#include "test_scenes.hpp"
+
+namespace sievelab {
+namespace {
+
+// A solid sphere rolling without slip down an incline accelerates at a = 5/7 g sin(theta)
+// (its moment of inertia is 2/5 m r^2). mu = 0.5 > 2/7 tan(20 deg) = 0.104, so it must not slip.
+// Tolerance 1%: the tangential spring's compliance and the settling of the normal overlap
+// perturb the mean acceleration over 0.3 s by far less.
+TEST(Incline, RollsWithoutSlipAtFiveSevenths) {
+  const double theta = 20 * M_PI / 180, g = 9.81, d = 0.01, r = 0.5 * d;
+  Scene s = test::empty_scene();
+  s.gravity.g_mps2 = g;
+  s.contact.friction_wall = 0.5;
+  s.contact.restitution_wall = 0.3;
+  s.time.dt_s = 2e-6;
+  PlaneWall plane;
+  plane.normal = {-std::sin(theta), 0, std::cos(theta)};  // z = x tan(theta): downhill is -x
+  s.plane.push_back(plane);
+  // start resting on the plane at about its static overlap
+  const Vec3 n(plane.normal[0], plane.normal[1], plane.normal[2]);
+  const Vec3 c = (r - 2e-6) * n;
+  s.particle.push_back(test::ball(c.x(), c.y(), c.z(), 0, 0, 0, d));
+  Simulation sim(s, SimulationOptions{1, false});
+  const Particles& p = sim.world().state.particles;
+  const Vec3 downhill(-std::cos(theta), 0, -std::sin(theta));
+  auto along = [&] { return Vec3(p.x[0], p.y[0], p.z[0]).dot(downhill); };
+  sim.run_until(0.05);  // let the normal overlap settle
+  const double s0 = along(), v0 = Vec3(p.vx[0], p.vy[0], p.vz[0]).dot(downhill), t0 = sim.time_s();
+  sim.run_until(0.35);
+  const double T = sim.time_s() - t0;
+  const double a = 2 * (along() - s0 - v0 * T) / (T * T);
+  EXPECT_NEAR(a / (5.0 / 7.0 * g * std::sin(theta)), 1.0, 0.01);
+  // and it rolls: the contact point is at rest, omega r = v
+  const double v = Vec3(p.vx[0], p.vy[0], p.vz[0]).dot(downhill);
+  EXPECT_NEAR(std::abs(p.wy[0]) * r / v, 1.0, 0.01);
+}
+
+Scene small_bed(MeshKind kind) {
+  Scene s;
+  s.name = "hash";
+  s.mesh.kind = kind;
+  s.column.diameter_m = 0.08;
+  s.particles.small_count = 60;
+  s.particles.large_count = 120;
+  s.particles.seed = 7;
+  return s;
+}
+
+std::uint64_t hash_after(const Scene& s, int threads, int steps) {
+  Simulation sim(s, SimulationOptions{threads, false});
+  sim.settle();
+  for (int k = 0; k < steps; ++k) sim.step();
+  return sim.state_hash();
+}
+
+// Bitwise determinism: the same scene and seed hash the same, run after run, and on 1 and 2
+// threads (the force loop splits work but every item is computed and summed the same way).
+TEST(Determinism, SameHashRunAfterRunAndAcrossThreads) {
+  for (MeshKind kind : {MeshKind::floor, MeshKind::woven}) {
+    const Scene s = small_bed(kind);
+    const std::uint64_t one = hash_after(s, 1, 3000);
+    EXPECT_EQ(one, hash_after(s, 1, 3000)) << to_string(kind);
+    EXPECT_EQ(one, hash_after(s, 2, 3000)) << to_string(kind);
+    Scene other = s;
+    other.particles.seed = 8;
+    EXPECT_NE(one, hash_after(other, 1, 3000)) << "the hash must see the state";
+  }
+}
+
+// Settling ends with the bed at rest on the shutter, and time starts at 0 with R = 1.
+TEST(Settle, BedComesToRestAndStartsAtZero) {
+  Simulation sim(small_bed(MeshKind::woven), SimulationOptions{2, false});
+  sim.settle();
+  EXPECT_EQ(sim.time_s(), 0.0);
+  EXPECT_EQ(sim.step_count(), 0u);
+  const Sample s0 = sim.sample();
+  EXPECT_EQ(s0.residue, 1.0);
+  const Particles& p = sim.world().state.particles;
+  double vmax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) vmax = std::max(vmax, std::abs(p.vz[i]));
+  EXPECT_LT(vmax, 0.011);
+}
+
+}  // namespace
+}  // namespace sievelab
