@@ -1,6 +1,5 @@
-// Sphere impostor, vertex stage: one camera-facing quad per sphere instance, placed at the
-// sphere's front (its point nearest the camera along the view axis) and made large enough to
-// hold the silhouette; the fragment stage ray-casts the true sphere inside it.
+// Sphere impostor, vertex stage: one eye-facing quad per sphere instance that holds its
+// silhouette; the fragment stage ray-casts the true sphere inside it.
 #version 330 core
 layout(location = 0) in vec2 a_corner;           // quad corner in [-1, 1]^2
 layout(location = 1) in vec4 a_centre_radius_m;  // world centre, radius
@@ -20,11 +19,14 @@ flat out vec3 v_colour;
 void main() {
   vec3 centre = (u_view * vec4(a_centre_radius_m.xyz + u_offset_m, 1.0)).xyz;
   float r = a_centre_radius_m.w;
-  // On the view axis the silhouette cone cuts the front plane in a circle of radius
-  // r sqrt((D - r) / (D + r)) < r; off axis (our cameras stay within ~25 degrees of it) the
-  // cut is an ellipse a little wider, hence the 1.3 margin. Parallel rays need r exactly.
-  float half_size = u_orthographic > 0.5 ? 1.02 * r : 1.3 * r;
-  vec3 quad = centre + vec3(a_corner * half_size, r);
+  // The quad faces the eye (perpendicular to the eye-to-centre axis w) through the sphere's
+  // nearest point. The cone of rays tangent to the sphere (half-angle asin(r / D)) cuts that
+  // plane in a circle of radius r sqrt((D - r) / (D + r)) < r, so a half-size of r holds the
+  // whole silhouette at any angle off the view axis (parallel rays: exactly r).
+  vec3 w = u_orthographic > 0.5 ? vec3(0.0, 0.0, -1.0) : normalize(centre);
+  vec3 u = normalize(cross(w, abs(w.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+  vec3 v = cross(u, w);
+  vec3 quad = centre - r * w + 1.02 * r * (a_corner.x * u + a_corner.y * v);
   v_quad_view = quad;
   v_centre_view = centre;
   v_radius_m = r;

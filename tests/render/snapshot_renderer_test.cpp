@@ -7,6 +7,8 @@
 
 #include <filesystem>
 
+#include <Eigen/Geometry>  // cross, inverse
+
 #include "render/camera.hpp"
 #include "tests/render/render_context.hpp"
 #include "tests/render/render_fixtures.hpp"
@@ -101,6 +103,42 @@ TEST(SnapshotRenderer, ImpostorDepthIsTheSphereSurfaceNotItsQuad) {
   EXPECT_LE(channel_distance(rgb(image, outside), floor_colour), 0.06f) << rgb(image, outside).transpose();
   EXPECT_GT(channel_distance(rgb(image, inside), floor_colour), 0.2f) << rgb(image, inside).transpose();
   EXPECT_LT(rgb(image, inside).x(), rgb(image, inside).z()) << "the sphere is blue";
+}
+
+TEST(SnapshotRenderer, ImpostorHoldsTheWholeSilhouetteOffAxis) {
+  // A big sphere near a corner of the perspective view, where its silhouette is widest
+  // compared with a quad facing the view axis. The circle of 0.95 r about the centre, across
+  // the eye ray, lies inside the silhouette (whose radius there is r D / sqrt(D^2 - r^2)): all
+  // of it must show the sphere.
+  test::SharedGl* gl = test::shared_gl();
+  if (!gl) return;
+  Snapshot s = test::empty_snapshot();
+  const RenderOptions o = view_options(ViewPreset::oblique);
+  const Camera camera = SnapshotRenderer::camera_for(s, o, 640, 360);
+  // Centre on the eye ray through pixel (110, 70) of 640 x 360, 0.35 m from the eye.
+  const Eigen::Matrix4f unproject = (camera.projection * camera.view).inverse();
+  const float ndc_x = 110.0f / 640 * 2 - 1, ndc_y = 1 - 70.0f / 360 * 2;
+  const Eigen::Vector4f near_h = unproject * Eigen::Vector4f(ndc_x, ndc_y, -1, 1);
+  const Eigen::Vector4f far_h = unproject * Eigen::Vector4f(ndc_x, ndc_y, 1, 1);
+  const Eigen::Vector3f near_m = near_h.head<3>() / near_h.w(), far_m = far_h.head<3>() / far_h.w();
+  const Eigen::Vector3f eye = camera.view.inverse().col(3).head<3>();
+  const Eigen::Vector3f centre = eye + 0.35f * (far_m - near_m).normalized();
+  const float r = 0.02f;
+  const Eigen::Vector2f c_px = camera.project_to_pixel(centre, 640, 360);
+  ASSERT_NEAR(c_px.x(), 110, 0.5);
+  ASSERT_NEAR(c_px.y(), 70, 0.5);
+  test::add_particle(s, centre.x(), centre.y(), centre.z(), r, SizeClass::large);
+  RgbaImage image;
+  ASSERT_TRUE(gl->scene->render(s, o, 640, 360, image));
+  const Eigen::Vector3f axis = (centre - eye).normalized();
+  const Eigen::Vector3f e1 = axis.cross(Eigen::Vector3f::UnitZ()).normalized(), e2 = axis.cross(e1);
+  const Palette palette;
+  for (int k = 0; k < 24; ++k) {
+    const float phi = 2 * 3.14159265f * k / 24;
+    const Eigen::Vector3f rim = centre + 0.95f * r * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    const Eigen::Vector2f px = camera.project_to_pixel(rim, 640, 360);
+    EXPECT_GT(channel_distance(rgb(image, px), palette.background), 0.1f) << "rim point " << k << " at " << px.transpose();
+  }
 }
 
 TEST(SnapshotRenderer, BlockedApertureShowsTheBlockedColourInTheTopView) {
