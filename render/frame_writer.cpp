@@ -119,12 +119,10 @@ bool FrameWriter::write(const Snapshot& snapshot, std::string* error) {
   if (video_ && std::fwrite(image.pixels.data(), 1, image.pixels.size(), video_) != image.pixels.size()) {
     return set_error(error, "frames: ffmpeg stopped taking frames");
   }
-  if (frames_written_ == 0) first_t_s_ = snapshot.t_s;
   ++frames_written_;
-  // Next grid time after this snapshot (several grid times may have passed since the last).
+  // The next multiple of every_s after this snapshot (several may have passed since the last).
   const double every = settings_.every_s;
-  next_due_s_ = every > 0 ? first_t_s_ + (std::floor((snapshot.t_s - first_t_s_) / every + 1e-6) + 1) * every
-                          : snapshot.t_s;
+  next_due_s_ = every > 0 ? (std::floor(snapshot.t_s / every + 1e-6) + 1) * every : snapshot.t_s;
   return true;
 }
 

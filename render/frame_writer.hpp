@@ -13,8 +13,8 @@
 //   frames->finish(&error);                       // closes the video; also done by ~FrameWriter
 //
 // Frames are DIR/frame_000000.png, frame_000001.png, ... The first snapshot offered is always
-// due; after that one frame per `every_s` of simulated time (0: every snapshot), on the grid
-// t_first + k every_s. The writer owns its own off-screen GL context (OSMesa or EGL) and makes
+// due; after that the first snapshot at or past each multiple k every_s of simulated time
+// (0: every snapshot), so frames line up with timeseries.csv rows of the same spacing. The writer owns its own off-screen GL context (OSMesa or EGL) and makes
 // it current in write(); it reads the snapshot only, so the run's results do not depend on it.
 // With a video, SIGPIPE is ignored in the process so that an ffmpeg that dies is an error
 // from write(), not a crash.
@@ -74,7 +74,7 @@ class FrameWriter {
   std::unique_ptr<SnapshotRenderer> renderer_;
   std::FILE* video_ = nullptr;
   int frames_written_ = 0;
-  double first_t_s_ = 0, next_due_s_ = 0;
+  double next_due_s_ = 0;
 };
 
 }  // namespace sievelab

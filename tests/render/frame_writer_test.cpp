@@ -71,9 +71,10 @@ TEST(FrameWriter, SkipsToTheNextGridTimeAfterAGap) {
   auto frames = FrameWriter::open(settings);
   ASSERT_TRUE(frames);
   Snapshot s = test::empty_snapshot();
-  ASSERT_TRUE(frames->due(0.1));  // the first offer is always taken
-  s.t_s = 0.1;
+  ASSERT_TRUE(frames->due(0.101));  // the first offer is always taken
+  s.t_s = 0.101;
   ASSERT_TRUE(frames->write(s));
+  EXPECT_FALSE(frames->due(0.119));
   s.t_s = 0.175;  // past 0.12, 0.14, 0.16: one frame, then the next one at 0.18
   ASSERT_TRUE(frames->due(s.t_s));
   ASSERT_TRUE(frames->write(s));
