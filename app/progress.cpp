@@ -40,6 +40,12 @@ std::string progress_text(const ProgressState& s) {
 ProgressReporter::ProgressReporter(ProgressMode mode, std::FILE* stream, double duration_s)
     : mode_(mode), stream_(stream), duration_s_(duration_s) {}
 
+void ProgressReporter::start() {
+  start_ = std::chrono::steady_clock::now();
+  last_report_wall_s_ = 0;
+  last_decile_ = 0;
+}
+
 double ProgressReporter::wall_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
@@ -74,7 +80,11 @@ void ProgressReporter::message(const std::string& text) {
 
 void ProgressReporter::print(const ProgressState& state, bool final_line) {
   if (mode_ == ProgressMode::terminal) {
-    std::fprintf(stream_, "\r\033[K%s%s", progress_text(state).c_str(), final_line ? "\n" : "");
+    constexpr int kBarWidth = 24;
+    const double fraction = state.duration_s > 0 ? std::clamp(state.sim_time_s / state.duration_s, 0.0, 1.0) : 1.0;
+    const int filled = static_cast<int>(fraction * kBarWidth);
+    const std::string bar = std::string(filled, '#') + std::string(kBarWidth - filled, '.');
+    std::fprintf(stream_, "\r\033[K[%s] %s%s", bar.c_str(), progress_text(state).c_str(), final_line ? "\n" : "");
     bar_shown_ = !final_line;
   } else {
     std::fprintf(stream_, "%s\n", progress_text(state).c_str());

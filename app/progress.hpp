@@ -26,6 +26,7 @@ std::string progress_text(const ProgressState& state);
 class ProgressReporter {
  public:
   ProgressReporter(ProgressMode mode, std::FILE* stream, double duration_s);
+  void start();  // stepping begins now (rates and ETA are measured from here, not from settling)
   // Cheap to call every step: does nothing until the next report is due (a terminal: every
   // 0.2 s of wall time; lines: every 10 % of the run or 30 s, whichever comes first).
   void update(double sim_time_s, std::uint64_t steps);

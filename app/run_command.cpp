@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "app/csv_outputs.hpp"
-#include "app/number_format.hpp"
 #include "app/presets.hpp"
 #include "app/progress.hpp"
 #include "app/scene_file.hpp"
@@ -38,6 +37,7 @@ class InterruptGuard {
     g_interrupted.store(false);
     struct sigaction action {};
     action.sa_handler = on_interrupt;
+    action.sa_flags = SA_RESETHAND;  // a second Ctrl-C kills at once (e.g. during a long settle)
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previous_int_);
     sigaction(SIGTERM, &action, &previous_term_);
@@ -124,6 +124,7 @@ bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink
   const double end_s = scene.time.duration_s - 0.5 * dt_s;
   const std::uint64_t first_step = sim.step_count();
   const auto step_start = Clock::now();
+  progress.start();
   const auto account = [&] {
     summary.steps = sim.step_count() - first_step;
     summary.sim_time_s = sim.time_s();
@@ -168,6 +169,13 @@ void fill_from_scene(RunSummary& summary, const LoadedScene& loaded, const RunOp
   summary.overrides = options.sets;
   summary.duration_s = loaded.scene.time.duration_s;
   summary.every_s = loaded.scene.output.every_s;
+  summary.threads = options.threads;  // as asked; the simulation's count once it exists
+}
+
+std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
 }
 
 void fill_from_simulation(RunSummary& summary, const Simulation& sim) {
@@ -225,8 +233,8 @@ int run_command(const RunOptions& options) {
 
   ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, loaded.scene.time.duration_s);
   const TimeStepReport& ts = sim->time_step();
-  progress.message("sievelab run: " + loaded.scene.name + " (" + loaded.source + "), dt " + format_number(ts.dt_s) +
-                   " s (critical " + format_number(ts.critical_s) + " s), " + std::to_string(sim->particle_count()) +
+  progress.message("sievelab run: " + loaded.scene.name + " (" + loaded.source + "), dt " + short_number(ts.dt_s) +
+                   " s (critical " + short_number(ts.critical_s) + " s), " + std::to_string(sim->particle_count()) +
                    " particles, " + std::to_string(sim->threads()) + " thread(s) -> " + dir.string());
   InterruptGuard interrupt_guard;
   try {
@@ -242,7 +250,7 @@ int run_command(const RunOptions& options) {
     if (!complete) {
       summary.partial = true;
       summary.stopped = "interrupted";
-      progress.message("sievelab run: interrupted at t = " + format_number(sim->time_s()) +
+      progress.message("sievelab run: interrupted at t = " + short_number(sim->time_s()) +
                        " s; the outputs so far are in " + dir.string());
       return finish(kExitInterrupted);
     }
@@ -257,7 +265,7 @@ int run_command(const RunOptions& options) {
     return finish(1);
   }
   char done[160];
-  std::snprintf(done, sizeof done, "sievelab run: %llu steps in %.1f s (%.0f steps/s, rtf %.3g), final residue %.4g",
+  std::snprintf(done, sizeof done, "sievelab run: %llu steps in %.3g s (%.0f steps/s, rtf %.3g), final residue %.4g",
                 static_cast<unsigned long long>(summary.steps), summary.step_wall_time_s, summary.steps_per_second(),
                 summary.real_time_factor(), summary.final_sample ? summary.final_sample->residue : 1.0);
   progress.message(done);
