@@ -1,6 +1,24 @@
 // A GL context the renderer can draw in, whatever made it: OSMesa or EGL surfaceless here
 // (off-screen), a GLFW window in the GUI. The renderer only ever asks for the entry points
 // (get_proc_address) and draws into framebuffers it makes itself, so it never knows which.
+//
+// A window supplies its own (sketch for GLFW):
+//   class GlfwContext final : public GlContext {
+//    public:
+//     explicit GlfwContext(GLFWwindow* w) : window_(w) {}
+//     bool make_current() override { glfwMakeContextCurrent(window_); return true; }
+//     GlGetProcAddress proc_address_function() const override {
+//       return [](const char* name) { return reinterpret_cast<GlProc>(glfwGetProcAddress(name)); };
+//     }
+//     std::string kind() const override { return "GLFW"; }
+//    private:
+//     GLFWwindow* window_;
+//   };
+//   GlfwContext context(window);
+//   activate_gl_context(context, &error);           // loads gl::* through GLFW
+//   auto renderer = SnapshotRenderer::create(&error);
+//   ... each frame: renderer->draw(snapshot, options, fb_width, fb_height);
+// GL objects belong to the context they were made in: destroy renderers with it current.
 #pragma once
 #include <memory>
 #include <string>

@@ -9,7 +9,8 @@
 //   renderer->render(snapshot, options, 1280, 720, image);   // off-screen, rows from the top
 //   write_snapshot_png(*renderer, snapshot, options, 1280, 720, "frame.png");
 //
-// A window draws straight into its own framebuffer with draw().
+// A window draws straight into its own framebuffer with draw(). Make and destroy the renderer
+// with its context current (it owns GL objects of that context).
 #pragma once
 #include <memory>
 #include <optional>

@@ -1,5 +1,7 @@
 // Sphere impostor, fragment stage: intersect the eye ray with the sphere, shade the hit and
 // write its true depth so that spheres cut each other, the mesh and the column correctly.
+// The side cut is applied to whole spheres (by their centres, on the CPU), not per fragment:
+// a sphere cut open would show as a ring.
 #version 330 core
 in vec3 v_quad_view;
 flat in vec3 v_centre_view;
@@ -9,7 +11,6 @@ flat in vec3 v_colour;
 uniform mat4 u_projection;
 uniform float u_orthographic;
 uniform vec3 u_light_view;     // unit vector towards the light, view space
-uniform vec4 u_clip_view;      // keep points with dot(u_clip_view, (p, 1)) >= 0
 
 out vec4 o_colour;
 
@@ -26,7 +27,6 @@ void main() {
   if (discriminant < 0.0) discard;
   float t = -b - sqrt(discriminant);
   vec3 hit = origin + t * direction;
-  if (dot(u_clip_view, vec4(hit, 1.0)) < 0.0) discard;
   vec3 normal = (hit - v_centre_view) / v_radius_m;
   o_colour = vec4(shade(v_colour, normal, -direction, u_light_view), 1.0);
   vec4 clip = u_projection * vec4(hit, 1.0);
