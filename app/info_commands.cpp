@@ -23,8 +23,8 @@ int presets_command() {
 
 int keys_command() {
   const Scene defaults;
-  std::printf("%-30s %-44s %s\n", "key", "allowed", "default");
-  std::printf("%-30s %-44s %s\n", "name", "a string", "the file's name");
+  std::printf("%-36s %-44s %s\n", "key", "allowed", "default");
+  std::printf("%-36s %-44s %s\n", "name", "a string", "the file's name");
   for (const SceneKey& key : scene_keys()) {
     const KeyValue value = key.get(defaults);
     std::string text;
@@ -32,11 +32,11 @@ int keys_command() {
     else if (const auto* i = std::get_if<std::int64_t>(&value)) text = std::to_string(*i);
     else if (const auto* d = std::get_if<double>(&value)) text = format_number(*d);
     else text = "\"" + std::get<std::string>(value) + "\"";
-    std::printf("%-30s %-44s %s\n", key.path.c_str(), describe_allowed(key).c_str(), text.c_str());
+    std::printf("%-36s %-44s %s\n", key.path.c_str(), describe_allowed(key).c_str(), text.c_str());
   }
   for (const auto& [kind, keys] : {std::pair{"particle", &particle_entry_keys()}, std::pair{"plane", &plane_entry_keys()}})
     for (const EntryKey& key : *keys)
-      std::printf("%-30s %s\n", ("[[" + std::string(kind) + "]]." + key.name).c_str(), describe_allowed(key).c_str());
+      std::printf("%-36s %s\n", ("[[" + std::string(kind) + "]]." + key.name).c_str(), describe_allowed(key).c_str());
   return kExitOk;
 }
 

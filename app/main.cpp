@@ -12,6 +12,7 @@ void add_scene_arguments(CLI::App& command, std::string& scene, std::vector<std:
   command.add_option("--set", sets, "override a scene key: --set section.key=value (value in TOML; repeatable)")
       ->type_name("KEY=VALUE")
       ->expected(1)
+      ->allow_extra_args(false)  // one value per --set, so the scene may come after the flags
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 

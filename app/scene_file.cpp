@@ -241,6 +241,7 @@ class SceneReader {
       fail(at, kind, kind + ": wrong type, got " + type_name(node) + " (allowed: [[" + kind + "]] tables)");
       return;
     }
+    out_.origins[kind] = at;  // the core may refuse the list as a whole (SceneError "plane")
     const bool particle = kind == "particle";
     const auto& keys = particle ? particle_entry_keys() : plane_entry_keys();
     const auto& entries = *node.as_array();

@@ -15,12 +15,18 @@ bool Range::contains(double x) const {
   return above && below;
 }
 
-std::string Range::describe() const {
+std::string Range::describe(bool whole_numbers) const {
+  // Whole numbers in full ([0, 10000000], not [0, 1e+07]); int64's top is not a double.
+  const auto text = [whole_numbers](double x) {
+    if (!whole_numbers) return format_number(x);
+    return x >= 0x1p63 ? std::to_string(std::numeric_limits<std::int64_t>::max())
+                       : std::to_string(static_cast<std::int64_t>(x));
+  };
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, bug 105651) on "x" + string&&.
   std::string out = lo_open ? "(" : "[";
-  out += format_number(lo);
+  out += text(lo);
   out += ", ";
-  out += format_number(hi);
+  out += text(hi);
   out += hi_open ? ")" : "]";
   return out;
 }
@@ -155,7 +161,7 @@ bool is_scene_section(std::string_view name) {
 std::string describe_allowed(const SceneKey& key) {
   switch (key.kind) {
     case KeyKind::number: return "a number in " + with_unit(key.range, key.unit);
-    case KeyKind::integer: return "an integer in " + with_unit(key.range, key.unit);
+    case KeyKind::integer: return "an integer in " + key.range.describe(true) + (key.unit.empty() ? "" : " " + key.unit);
     case KeyKind::boolean: return "true or false";
     case KeyKind::number_or_auto: return "a number in " + with_unit(key.range, key.unit) + ", or \"auto\"";
     case KeyKind::choice: {

@@ -29,7 +29,7 @@ struct Range {
   double lo = 0, hi = 0;
   bool lo_open = false, hi_open = false;
   bool contains(double x) const;   // false for NaN
-  std::string describe() const;    // "(0, 0.01]"
+  std::string describe(bool whole_numbers = false) const;  // "(0, 0.01]"; "[0, 10000000]"
 };
 
 struct SceneKey {

@@ -3,7 +3,7 @@
 if(NOT TARGET sievelab)
   return()
 endif()
-set(cases usage check presets run_outputs no_overwrite stability_stop interrupt frames_flags)
+set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags)
 foreach(case IN LISTS cases)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>

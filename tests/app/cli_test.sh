@@ -38,6 +38,9 @@ check)
   expect 0 "$bin" check default
   expect 0 "$bin" check default --set vibration.frequency_hz=36 --print
   mentions out.txt "frequency_hz = 36.0"
+  expect 0 "$bin" check --set vibration.frequency_hz=20 --set mesh.kind=plate default --print  # flags first
+  mentions out.txt "frequency_hz = 20.0"; mentions out.txt 'kind = "plate"'
+  expect 2 "$bin" check default --set
   expect 2 "$bin" check default --set mesh.kindd=plate
   mentions err.txt "mesh.kindd: unknown key, did you mean mesh.kind?"
   printf '[contact]\nrestitution_wall = 1.5\n' >bad.toml
@@ -85,6 +88,13 @@ stability_stop)
   mentions err.txt "stopped at step"
   mentions o/summary.json '"stopped": "'
   mentions o/summary.json '"partial": true'
+  ;;
+core_scene_error)
+  # valid for the loader, refused by the core (SceneError): still exit 2, placed in the file
+  { echo '[mesh]'; echo 'kind = "floor"'
+    for i in $(seq 1 17); do printf '\n[[plane]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]\n'; done; } >planes.toml
+  expect 2 "$bin" run planes.toml --out o --threads 1
+  mentions err.txt "planes.toml:4: plane: "
   ;;
 interrupt)
   "$bin" run "$scenes/drop.toml" --out o --threads 1 --set time.duration_s=1000 --set output.every_s=0.001 >out.txt 2>err.txt &

@@ -11,6 +11,7 @@
 #include "app/csv_outputs.hpp"
 #include "app/progress.hpp"
 #include "app/summary_json.hpp"
+#include "tests/app/temp_dir.hpp"
 
 namespace sievelab {
 namespace {
@@ -25,9 +26,7 @@ std::string read_all(const fs::path& path) {
 }
 
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "sievelab_outputs_test";
-  fs::create_directories(dir);
-  return dir / name;
+  return test_temp_dir("outputs_test") / name;
 }
 
 TEST(Timeseries, HeaderHasTheContractColumnsFirst) {

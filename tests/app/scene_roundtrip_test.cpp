@@ -7,6 +7,7 @@
 
 #include "app/scene_file.hpp"
 #include "app/scene_keys.hpp"
+#include "tests/app/temp_dir.hpp"
 
 namespace sievelab {
 namespace {
@@ -73,7 +74,7 @@ void expect_same(const Scene& a, const Scene& b) {
 
 TEST(SceneRoundTrip, SaveThenLoadGivesTheSameSceneBitForBit) {
   const Scene original = unusual_scene();
-  const fs::path path = fs::temp_directory_path() / "sievelab_roundtrip_test.toml";
+  const fs::path path = test_temp_dir("roundtrip_test") / "scene.toml";
   save_scene(original, path);
   const Scene loaded = load_scene_file(path).scene;
   expect_same(original, loaded);

@@ -11,6 +11,7 @@
 #include "app/info_commands.hpp"
 #include "app/run_command.hpp"
 #include "app/scene_file.hpp"
+#include "tests/app/temp_dir.hpp"
 
 namespace sievelab {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write_scene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sievelab_scene_validation_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / (name + ".toml");
+  const fs::path path = test_temp_dir("scene_validation_test") / (name + ".toml");
   std::ofstream(path) << text;
   return path;
 }
@@ -45,7 +44,7 @@ const std::vector<BadScene> kBadScenes = {
     {"unknown_particle_key", "[[particle]]\nposition_m = [0, 0, 0.05]\ndiameter_m = 0.01\nradius_m = 0.005\n", {}, "particle[0].radius_m", 4, {"unknown key"}},
     // wrong types
     {"dt_word", "[time]\ndt_s = \"fast\"\n", {}, "time.dt_s", 2, {"wrong type, got a string", "(0, 0.01] s", "\"auto\""}},
-    {"count_float", "[particles]\nsmall_count = 281.5\n", {}, "particles.small_count", 2, {"wrong type, got a float", "an integer in [0, 1e+07]"}},
+    {"count_float", "[particles]\nsmall_count = 281.5\n", {}, "particles.small_count", 2, {"wrong type, got a float", "an integer in [0, 10000000]"}},
     {"bool_number", "\n[output]\nparticles = 1\n", {}, "output.particles", 3, {"wrong type, got an integer", "true or false"}},
     {"section_not_table", "time = 3\n", {}, "time", 1, {"wrong type", "a table [time]"}},
     {"vector_short", "[[particle]]\nposition_m = [0, 0]\ndiameter_m = 0.01\n", {}, "particle[0].position_m", 2, {"wrong type", "an array of 3 numbers"}},
