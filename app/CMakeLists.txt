@@ -5,12 +5,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(SIEVELAB_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)   # libtomlplusplus-dev (header-only use)
 find_path(SIEVELAB_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)      # libcli11-dev
 
+# libFuzzer builds instrument the parser (this folder's code) for coverage; clang only.
+if(SIEVELAB_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SIEVELAB_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Everything of the command line but main(): scene files, the run loop, the output writers.
 # Linked by tests/app (app_tests) and by the window, which loads and saves scenes too.
 add_library(sievelab_app_lib STATIC
   number_format.cpp
   scene_keys.cpp
   scene_file.cpp
+  toml_guard.cpp
   scene_writer.cpp
   scene_consistency.cpp
   presets.cpp
@@ -41,6 +50,13 @@ if(SIEVELAB_BUILD_APP)
   # presets.cpp looks for <exe>/../share/sievelab/scenes
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sievelab/scenes
           FILES_MATCHING PATTERN "*.toml")
+endif()
+
+# The scene parser's fuzz target (tests/app/CMakeLists.txt runs it for a bounded time).
+if(SIEVELAB_BUILD_FUZZ)
+  add_executable(scene_parser_fuzz fuzz/scene_parser_fuzz.cpp)
+  target_link_libraries(scene_parser_fuzz PRIVATE sievelab_app_lib)
+  target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
 # ---- GUI (sievelab-gui): owned by the window's engineer --------------------------------------

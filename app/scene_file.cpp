@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 
 #include "app/scene_consistency.hpp"
 #include "app/scene_keys.hpp"
+#include "app/toml_guard.hpp"
 
 namespace sievelab {
 
@@ -122,9 +124,12 @@ class SceneReader {
     }
     // The value is TOML ("1e-5", "true", "\"woven\""); a bare word that is not TOML is a string.
     toml::table parsed;
-    try {
-      parsed = toml::parse("v = " + value, at.file);
-    } catch (const toml::parse_error&) {
+    const std::string assignment = "v = " + value;
+    if (!find_unsafe_toml_text(assignment)) {
+      try {
+        parsed = toml::parse(assignment, at.file);
+      } catch (const toml::parse_error&) {
+      }
     }
     const toml::value<std::string> word(value);
     const toml::node* node = parsed.size() == 1 && parsed.get("v") ? parsed.get("v") : &word;
@@ -347,6 +352,10 @@ LoadedScene load(const toml::table& root, const std::string& source, const std::
 
 LoadedScene load_scene_text(std::string_view toml_text, const std::string& source_name,
                             const std::vector<std::string>& overrides) {
+  if (const auto problem = find_unsafe_toml_text(toml_text)) {
+    const SceneOrigin at{source_name, problem->line};
+    throw SceneFileError(at.describe() + ": " + problem->what, "", at);
+  }
   toml::table root;
   try {
     root = toml::parse(toml_text, source_name);
@@ -359,15 +368,12 @@ LoadedScene load_scene_text(std::string_view toml_text, const std::string& sourc
 LoadedScene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const std::string source = path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  std::ifstream file(path, std::ios::binary);
+  if (!std::filesystem::is_regular_file(path, ec) || !file)
     throw SceneFileError(source + ": no such scene file", "", SceneOrigin{source, 0});
-  toml::table root;
-  try {
-    root = toml::parse_file(source);
-  } catch (const toml::parse_error& e) {
-    syntax_error(e, source);
-  }
-  return load(root, source, overrides);
+  std::stringstream text;
+  text << file.rdbuf();
+  return load_scene_text(text.str(), source, overrides);
 }
 
 }  // namespace sievelab

@@ -1,13 +1,25 @@
 # Process-level tests of the `sievelab` executable: exit statuses, outputs, refusal to
 # overwrite, Ctrl-C. Each case of cli_test.sh is one ctest test.
-if(NOT TARGET sievelab)
-  return()
+if(TARGET sievelab)
+  set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags)
+  foreach(case IN LISTS cases)
+    add_test(NAME cli.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/cli_${case}
+                     $<IF:$<TARGET_EXISTS:sievelab_render>,render,norender>)
+    set_tests_properties(cli.${case} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
-set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags)
-foreach(case IN LISTS cases)
-  add_test(NAME cli.${case}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/cli_${case}
-                   $<IF:$<TARGET_EXISTS:sievelab_render>,render,norender>)
-  set_tests_properties(cli.${case} PROPERTIES TIMEOUT 300)
-endforeach()
+
+# A bounded run of the scene parser's fuzz target (-DSIEVELAB_BUILD_FUZZ=ON, clang): no crash,
+# no hang, no accepted scene that fails to round-trip. New inputs go to the build tree's
+# corpus; the presets and the test scenes seed it. Label "fuzz".
+if(TARGET scene_parser_fuzz)
+  set(SIEVELAB_FUZZ_SECONDS 60 CACHE STRING "seconds of the bounded fuzz run under ctest")
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  add_test(NAME fuzz.scene_parser
+           COMMAND scene_parser_fuzz -max_total_time=${SIEVELAB_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/assets/scenes
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds)
+  set_tests_properties(fuzz.scene_parser PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
