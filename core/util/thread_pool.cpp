@@ -8,7 +8,10 @@ inline void cpu_relax() {
   __builtin_ia32_pause();
 #endif
 }
-constexpr int kSpins = 20000;
+// About 0.2 ms of spinning before a worker sleeps: long enough to bridge the serial parts of
+// a step, short enough to leave the core to others (the window's thread) when the
+// simulation pauses.
+constexpr int kSpins = 4000;
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
@@ -24,23 +27,19 @@ ThreadPool::~ThreadPool() {
   for (auto& w : workers_) w.join();
 }
 
-void ThreadPool::parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
-  const std::size_t parts = static_cast<std::size_t>(size());
-  if (parts == 1 || n < 2 * parts) {
-    if (n > 0) body(0, n);
-    return;
-  }
-  body_ = &body;
-  n_ = n;
+void ThreadPool::dispatch(Trampoline fn, void* ctx) {
+  fn_ = fn;
+  ctx_ = ctx;
   pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_acq_rel);
   generation_.notify_all();
-  body(0, n / parts);
+  fn(ctx, 0, size());
   int spins = 0;
   while (pending_.load(std::memory_order_acquire) != 0) {
     if (++spins < kSpins) cpu_relax(); else std::this_thread::yield();
   }
-  body_ = nullptr;
+  fn_ = nullptr;
+  ctx_ = nullptr;
 }
 
 void ThreadPool::worker_loop(int index) {
@@ -54,10 +53,7 @@ void ThreadPool::worker_loop(int index) {
     }
     seen = now;
     if (stop_.load(std::memory_order_acquire)) return;
-    const std::size_t parts = static_cast<std::size_t>(size());
-    const std::size_t begin = n_ * static_cast<std::size_t>(index) / parts;
-    const std::size_t end = n_ * static_cast<std::size_t>(index + 1) / parts;
-    (*body_)(begin, end);
+    fn_(ctx_, index, size());
     pending_.fetch_sub(1, std::memory_order_acq_rel);
   }
 }
