@@ -1,6 +1,8 @@
 #include "core/sim/energy.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/sim/world.hpp"
@@ -21,10 +23,12 @@ EnergyLedger energy_ledger(const World& w) {
     const double pe = p.mass[i] * w.model.g_mps2 * p.z[i];
     l.potential_j += pe;
     l.kinetic_j += particle_energy_j(w, i) - pe;
-    l.elastic_j += i < w.elastic.size() ? w.elastic[i] : 0.0;
     l.work_in_j += p.work_in[i];
     l.dissipated_j += p.dissipated[i];
   }
+  // The whole vector: after a particle is sieved the list is rebuilt and the particles reordered
+  // while `elastic` keeps the order (and length) of the last force pass; its sum is still right.
+  for (double e : w.elastic) l.elastic_j += e;
   // particles that left carried their energy with them: count it as if still here
   l.kinetic_j += w.state.removed_energy_j;
   l.work_in_j += w.state.removed_work_j;
@@ -35,6 +39,14 @@ EnergyLedger energy_ledger(const World& w) {
 
 void reset_energy_ledger(World& w) {
   Particles& p = w.state.particles;
+  // forces of the state at t = 0 (a just-opened shutter gone); the histories stay as they were,
+  // since a force pass also advances them by one step's slip
+  const std::vector<double> pair_xi = w.state.neighbours.xi;
+  const std::vector<WallHistory> wall_xi = p.wall;
+  Guard ignored;
+  compute_forces(w, ignored);
+  w.state.neighbours.xi = pair_xi;
+  p.wall = wall_xi;
   for (std::size_t i = 0; i < p.size(); ++i) { p.work_in[i] = 0; p.dissipated[i] = 0; }
   w.state.removed_energy_j = w.state.removed_work_j = w.state.removed_dissipated_j = 0;
   const EnergyLedger l = energy_ledger(w);
@@ -56,6 +68,27 @@ void check_energy(const World& w) {
        << " J); dt " << w.model.dt_s << " s, critical " << w.model.time_step.critical_s << " s";
     throw StabilityError(os.str(), w.state.step, -1);
   }
+}
+
+EnergyBalance energy_balance(const EnergyLedger& l) {
+  EnergyBalance b;
+  b.residual_j = l.residual_j();
+  b.reference_j = std::max(l.work_in_j, l.dissipated_j + l.kinetic_j + l.elastic_j);
+  if (!std::isfinite(b.residual_j)) b.relative = NAN;
+  else b.relative = b.reference_j > 0 ? b.residual_j / b.reference_j : 0.0;
+  // NaN (a blown-up run) warns too
+  b.warning = !(std::abs(b.relative) <= kEnergyWarningFraction);
+  char text[256];
+  std::snprintf(text, sizeof text, "energy balance: residual %.3g J = %.3g%% of %.3g J put through", b.residual_j,
+                100 * b.relative, b.reference_j);
+  b.message = text;
+  if (b.warning) {
+    std::snprintf(text, sizeof text, " - above the %.3g%% threshold: the time step is too coarse for these "
+                  "contacts (try a smaller time.dt_s; `sievelab converge` shows what it costs)",
+                  100 * kEnergyWarningFraction);
+    b.message += text;
+  }
+  return b;
 }
 
 }  // namespace sievelab
