@@ -28,6 +28,8 @@ add_library(sievelab_app_lib STATIC
   progress.cpp
   frame_hook.cpp
   run_command.cpp
+  export/stl_mesh.cpp
+  export/liggghts_deck.cpp
   info_commands.cpp)
 target_include_directories(sievelab_app_lib PUBLIC ${PROJECT_SOURCE_DIR} ${SIEVELAB_TOMLPP_INCLUDE_DIR})
 target_link_libraries(sievelab_app_lib PUBLIC sievelab_core PRIVATE nlohmann_json::nlohmann_json)

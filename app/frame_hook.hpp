@@ -11,11 +11,11 @@ namespace sievelab {
 class Simulation;
 
 struct FrameOptions {
-  std::string frames_dir;     // PNG frames, frame_000000.png ...
-  double frame_every_s = 0;   // simulated seconds between frames; 0: output.every_s
+  std::string frames_dir;       // PNG frames, frame_000000.png ...; default with --video: OUT/frames
+  double frame_every_s = 0;     // simulated seconds between frames; 0: output.every_s
   std::string size = "1280x720";
-  std::string view = "side";  // a camera preset of the renderer
-  std::string video_file;     // an MP4 / GIF assembled from the frames
+  std::string view = "oblique";  // oblique | top | side (render/camera.hpp)
+  std::string video_file;       // an mp4 encoded from the frames by ffmpeg
   bool requested() const { return !frames_dir.empty() || !video_file.empty(); }
 };
 
@@ -25,19 +25,22 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses "WxH" into positive pixel counts; throws UsageError.
-void parse_frame_size(const std::string& text, int& width, int& height);
+// Checks the flags before anything runs; throws UsageError.
+void check_frame_options(const FrameOptions& options);
 
-// Called by the run loop after every step; the sink decides when a frame is due.
+// Called by the run loop after the sample of a step is taken; the sink decides when a frame
+// is due (the first call, then at each multiple of the frame spacing).
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
-  virtual void after_step(const Simulation& sim) = 0;
-  virtual void finish() = 0;  // the last frame, the video
+  virtual void after_step(const Simulation& sim) = 0;  // throws std::runtime_error
+  virtual void finish() = 0;                            // closes the video; throws
+  virtual int frames_written() const = 0;
 };
 
-// nullptr when no picture output was asked for. Throws UsageError for bad flags, or when
-// they were asked for and this build has no renderer.
-std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s);
+// nullptr when no picture output was asked for. Throws UsageError for bad flags, for a
+// renderer that cannot start, or when this build has no renderer.
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
+                                           const std::string& out_dir);
 
 }  // namespace sievelab

@@ -2,6 +2,7 @@
 // info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
 #include <CLI/CLI.hpp>
 
+#include "app/export/liggghts_deck.hpp"
 #include "app/info_commands.hpp"
 #include "app/run_command.hpp"
 
@@ -42,8 +43,9 @@ int main(int argc, char** argv) {
   pictures->add_option("--frame-every", run.frames.frame_every_s, "simulated seconds between frames "
                                                                   "(default: output.every_s)");
   pictures->add_option("--size", run.frames.size, "frame size WIDTHxHEIGHT in pixels")->default_val("1280x720");
-  pictures->add_option("--view", run.frames.view, "camera preset of the renderer")->default_val("side");
-  pictures->add_option("--video", run.frames.video_file, "assemble the frames into this video file");
+  pictures->add_option("--view", run.frames.view, "camera: oblique, top or side")->default_val("oblique");
+  pictures->add_option("--video", run.frames.video_file, "also encode the frames into this mp4 (needs ffmpeg; "
+                                                         "frames default to OUT/frames)");
 
   std::string check_scene;
   std::vector<std::string> check_sets;
@@ -54,6 +56,19 @@ int main(int argc, char** argv) {
 
   CLI::App* presets_cmd = app.add_subcommand("presets", "list the preset scenes");
   CLI::App* keys_cmd = app.add_subcommand("keys", "list every scene key with its allowed range and default");
+
+  std::string export_scene, export_out;
+  std::vector<std::string> export_sets;
+  double export_chord_m = 0.05e-3;
+  CLI::App* export_cmd = app.add_subcommand("export", "write a scene for another DEM code");
+  export_cmd->require_subcommand(1);
+  CLI::App* liggghts_cmd = export_cmd->add_subcommand("liggghts", "a LIGGGHTS 3.8 deck with STL meshes "
+                                                                  "(run it with mpirun -np N liggghts -in in.sievelab)");
+  add_scene_arguments(*liggghts_cmd, export_scene, export_sets);
+  liggghts_cmd->add_option("--out", export_out, "output folder (in.sievelab, bed.data, sieve.stl, column.stl)")->required();
+  liggghts_cmd->add_option("--chord-error", export_chord_m, "faceting error of wires, beads and column (m)")
+      ->check(CLI::PositiveNumber)
+      ->default_val(0.05e-3);
 
   try {
     app.parse(argc, argv);
@@ -68,5 +83,6 @@ int main(int argc, char** argv) {
   if (check_cmd->parsed()) return check_command(check_scene, check_sets, check_print);
   if (presets_cmd->parsed()) return presets_command();
   if (keys_cmd->parsed()) return keys_command();
+  if (liggghts_cmd->parsed()) return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m);
   return kExitBadInput;
 }

@@ -135,6 +135,7 @@ bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink
     ++summary.samples;
   };
   record();  // t = 0
+  if (frames) frames->after_step(sim);
   std::uint64_t next_sample = 1;
   bool recorded_last = true;
   try {
@@ -145,12 +146,12 @@ bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink
       }
       sim.step();
       recorded_last = false;
-      if (frames) frames->after_step(sim);
       if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
         record();
         recorded_last = true;
         next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
       }
+      if (frames) frames->after_step(sim);  // after the sample: the frame shows this step's blocking map
       progress.update(sim.time_s(), sim.step_count() - first_step);
     }
   } catch (const StabilityError&) {
@@ -192,7 +193,7 @@ int run_command(const RunOptions& options) {
   std::unique_ptr<FrameSink> frames;
   try {
     loaded = load_scene_file(resolve_scene_argument(options.scene), options.sets);
-    frames = make_frame_sink(options.frames, loaded.scene.output.every_s);
+    check_frame_options(options.frames);
     check_out_dir(options.out_dir, options.force);
   } catch (const std::exception& e) {  // SceneFileError, UsageError
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
@@ -229,6 +230,12 @@ int run_command(const RunOptions& options) {
     return finish(kExitStability);
   }
   fill_from_simulation(summary, *sim);
+  try {
+    frames = make_frame_sink(options.frames, loaded.scene.output.every_s, options.out_dir);
+  } catch (const UsageError& e) {  // e.g. no GL context could be made
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    return kExitBadInput;
+  }
   for (const std::string& w : summary.warnings) std::fprintf(stderr, "sievelab run: warning: %s\n", w.c_str());
 
   ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, loaded.scene.time.duration_s);
@@ -245,7 +252,10 @@ int run_command(const RunOptions& options) {
     summary.settle_wall_time_s = seconds_since(settle_start);
     write_apertures(dir / "apertures.csv", sim->apertures());
     const bool complete = vibrate(*sim, loaded.scene, outputs, frames.get(), summary, progress);
-    if (frames) frames->finish();
+    if (frames) {
+      frames->finish();
+      summary.frames_written = frames->frames_written();
+    }
     summary.energy = sim->energy();
     if (!complete) {
       summary.partial = true;
@@ -257,7 +267,14 @@ int run_command(const RunOptions& options) {
   } catch (const StabilityError& e) {
     std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
     note_stop(summary, e);
+    summary.energy = sim->energy();  // may hold the NaN that stopped it (written as null)
     return finish(kExitStability);
+  } catch (const SceneError& e) {  // found only once the bed is built (settling)
+    std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
+    summary.partial = true;
+    summary.stopped = e.what();
+    finish(kExitBadInput);
+    return kExitBadInput;
   } catch (const std::exception& e) {  // I/O: a full disk, a folder that vanished
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     summary.partial = true;

@@ -62,6 +62,7 @@ std::string summary_json_text(const RunSummary& s) {
   j["sim_time_s"] = s.sim_time_s;
   j["real_time_factor"] = s.real_time_factor();
   j["samples"] = s.samples;
+  j["frames_written"] = or_null(s.frames_written);
   j["final_residue"] = s.final_sample ? ordered_json(s.final_sample->residue) : ordered_json(nullptr);
   j["final_sample"] = s.final_sample ? sample_json(*s.final_sample) : ordered_json(nullptr);
   j["energy"] = s.energy ? energy_json(*s.energy) : ordered_json(nullptr);

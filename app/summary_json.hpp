@@ -26,6 +26,7 @@ struct RunSummary {
   std::uint64_t steps = 0;              // steps of vibration (after settling)
   double sim_time_s = 0;                // simulated time reached
   std::uint64_t samples = 0;
+  std::optional<int> frames_written;    // with --frames / --video
   std::optional<Sample> final_sample;
   std::optional<TimeStepReport> time_step;
   std::optional<EnergyLedger> energy;

@@ -115,7 +115,13 @@ interrupt)
 frames_flags)
   if [ "$render" = norender ]; then
     expect 2 "$bin" run "$scenes/drop.toml" --out o --frames f; mentions err.txt "renderer"
+  else
+    # frames on the samples' grid: t = 0, 0.005, ..., 0.02
+    expect 0 "$bin" run "$scenes/drop.toml" --out o --threads 1 --quiet --frames o/frames --size 64x48 --view top
+    [ "$(ls o/frames | grep -c '^frame_.*\.png$')" -eq 5 ] || fail "$(ls o/frames | wc -l) frames, wanted 5"
+    mentions o/summary.json '"frames_written": 5'
   fi
+  expect 2 "$bin" run "$scenes/drop.toml" --out o2 --frames f --view sideways; mentions err.txt "--view"
   expect 2 "$bin" run "$scenes/drop.toml" --out o --frames f --size 12x; mentions err.txt "--size"
   ;;
 *) echo "unknown case $case_name"; exit 1 ;;

@@ -1,0 +1,53 @@
+# sievelab-gui: the window (GLFW + Debian's Dear ImGui 1.86 + the shared OpenGL renderer).
+#
+# The simulation side of the window (triple buffer, command queue, simulation loop and thread)
+# is a library without GL so that tests/gui, and a ThreadSanitizer build of them, link it
+# without a display. The window's layout is one too: the screenshot test checks the regions it
+# gives.
+add_library(sievelab_gui_sim STATIC sim_loop.cpp sim_thread.cpp)
+target_link_libraries(sievelab_gui_sim PUBLIC sievelab_app_lib Threads::Threads)
+
+add_library(sievelab_gui_layout STATIC window_layout.cpp)
+target_include_directories(sievelab_gui_layout PUBLIC ${PROJECT_SOURCE_DIR})
+
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
+endif()
+find_path(SIEVELAB_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
+find_library(SIEVELAB_IMGUI_LIBRARY imgui)
+find_library(SIEVELAB_STB_LIBRARY stb)  # Debian's libimgui leaves stb_truetype to libstb
+# Debian ships the backends as sources; they are compiled into the window with our ImGui headers.
+find_path(SIEVELAB_IMGUI_BACKENDS_DIR imgui_impl_glfw.cpp
+          PATHS /usr/share/doc/libimgui-dev/examples/backends ${SIEVELAB_IMGUI_INCLUDE_DIR}/backends
+          NO_DEFAULT_PATH)
+if(NOT (GLFW3_FOUND AND SIEVELAB_IMGUI_INCLUDE_DIR AND SIEVELAB_IMGUI_LIBRARY AND SIEVELAB_STB_LIBRARY
+        AND SIEVELAB_IMGUI_BACKENDS_DIR AND TARGET sievelab_render))
+  message(STATUS "sievelab: GLFW, ImGui (libimgui-dev with its backend sources) or the renderer missing - "
+                 "no sievelab-gui")
+  return()
+endif()
+
+set(backend_sources ${SIEVELAB_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${SIEVELAB_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+# Third-party code: not held to our warning flags. The OpenGL3 backend keeps its own small
+# loader (imgui_impl_opengl3_loader.h, GL 3.x core via the GLX/EGL proc address); the renderer
+# loads its entry points through glfwGetProcAddress (render/gl_api.hpp).
+set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
+
+add_executable(sievelab-gui
+  main.cpp
+  gui_options.cpp
+  gui_app.cpp
+  panels.cpp
+  plot_draw.cpp
+  orbit_camera.cpp
+  view_framebuffer.cpp
+  run_history.cpp
+  ${backend_sources})
+target_include_directories(sievelab-gui SYSTEM PRIVATE ${SIEVELAB_IMGUI_INCLUDE_DIR} ${SIEVELAB_IMGUI_INCLUDE_DIR}/backends
+                           ${SIEVELAB_CLI11_INCLUDE_DIR})
+target_link_libraries(sievelab-gui PRIVATE sievelab_gui_sim sievelab_gui_layout sievelab_render PkgConfig::GLFW3
+                      ${SIEVELAB_IMGUI_LIBRARY} ${SIEVELAB_STB_LIBRARY} ${CMAKE_DL_LIBS})
+
+include(GNUInstallDirs)
+install(TARGETS sievelab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

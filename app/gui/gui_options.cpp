@@ -1,0 +1,59 @@
+#include "app/gui/gui_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "render/camera.hpp"
+#include "render/colour_map.hpp"
+#include "render/frame_writer.hpp"
+
+namespace sievelab {
+
+int parse_gui_options(int argc, char** argv, GuiOptions& out) {
+  CLI::App app{"sievelab-gui: the vibrating sieve live - change frequency, amplitude or mesh and watch the bed, "
+               "the blocked apertures and the residue curve answer"};
+  app.set_version_flag("--version", std::string("sievelab-gui ") + SIEVELAB_VERSION);
+  std::string size = std::to_string(out.width_px) + "x" + std::to_string(out.height_px);
+  app.add_option("--scene", out.scene, "a scene file (TOML) or a preset name")->default_val(out.scene);
+  app.add_option("--set", out.sets, "override a scene key: --set section.key=value (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--size", size, "window size WIDTHxHEIGHT in pixels")->default_val(size);
+  app.add_option("--threads", out.threads, "threads of the simulation (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--paused", out.paused, "open with the run paused");
+  app.add_option("--speed-limit", out.speed_limit, "largest real-time factor (0: as fast as it goes)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--view", out.view, "camera: oblique (mouse orbit), top (blocking map) or side")->default_val(out.view);
+  app.add_option("--colour", out.colour, "particle colour: size, speed or height")->default_val(out.colour);
+  app.add_option("--samples", out.samples, "multisampling of the 3D view (0: none, cheapest on llvmpipe)")
+      ->check(CLI::Range(0, 16));
+  app.add_option("--fps", out.fps, "frame cap of the window")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--run-for", out.run_for_s, "scripted: run to this simulated time (s), then pause")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--screenshot", out.screenshot, "scripted: write the window as a PNG when the run is there");
+  app.add_flag("--quit", out.quit, "scripted: close after the run (and the screenshot)");
+  app.add_option("--timeout", out.timeout_s, "scripted: give up after this many wall seconds (exit 1)")
+      ->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  std::string problem;
+  ViewPreset view;
+  ColourBy colour;
+  if (!parse_frame_size(size, out.width_px, out.height_px)) problem = "--size " + size + ": expected WIDTHxHEIGHT";
+  else if (!parse_view_preset(out.view, view)) problem = "--view " + out.view + ": expected oblique, top or side";
+  else if (!parse_colour_by(out.colour, colour)) problem = "--colour " + out.colour + ": expected size, speed or height";
+  if (!problem.empty()) {
+    std::fprintf(stderr, "sievelab-gui: %s\n", problem.c_str());
+    return 2;
+  }
+  return -1;
+}
+
+}  // namespace sievelab

@@ -1,0 +1,60 @@
+#include "app/gui/plot_draw.hpp"
+
+#include <cfloat>
+#include <cmath>
+#include <variant>
+#include <vector>
+
+namespace sievelab {
+namespace {
+
+ImU32 to_imgui(const PlotColour& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+ImFont* font_for(const PlotFonts& fonts, float size_px) {
+  if (fonts.title && fonts.regular && std::abs(size_px - fonts.title->FontSize) < std::abs(size_px - fonts.regular->FontSize))
+    return fonts.title;
+  return fonts.regular ? fonts.regular : ImGui::GetFont();
+}
+
+}  // namespace
+
+TextWidth imgui_text_width(const PlotFonts& fonts) {
+  return [fonts](std::string_view text, float size_px) {
+    const ImFont* font = font_for(fonts, size_px);
+    return font->CalcTextSizeA(size_px, FLT_MAX, 0, text.data(), text.data() + text.size()).x;
+  };
+}
+
+void draw_plot(ImDrawList& list, ImVec2 origin, const PlotPrimitives& plot, const PlotFonts& fonts) {
+  const ImVec2 end(origin.x + plot.width_px, origin.y + plot.height_px);
+  list.PushClipRect(origin, end, true);
+  list.AddRectFilled(origin, end, to_imgui(plot.background));
+  const auto at = [&](float x, float y) { return ImVec2(origin.x + x, origin.y + y); };
+  std::vector<ImVec2> points;
+  for (const PlotItem& item : plot.items) {
+    if (const auto* r = std::get_if<PlotRect>(&item)) {
+      if (r->outline_px > 0) list.AddRect(at(r->x0, r->y0), at(r->x1, r->y1), to_imgui(r->colour), 0, 0, r->outline_px);
+      else list.AddRectFilled(at(r->x0, r->y0), at(r->x1, r->y1), to_imgui(r->colour));
+    } else if (const auto* line = std::get_if<PlotPolyline>(&item)) {
+      points.clear();
+      for (const auto& p : line->points_px) points.push_back(at(p[0], p[1]));
+      if (points.size() >= 2)
+        list.AddPolyline(points.data(), static_cast<int>(points.size()), to_imgui(line->colour), ImDrawFlags_None,
+                         line->width_px);
+    } else if (const auto* t = std::get_if<PlotText>(&item)) {
+      ImFont* font = font_for(fonts, t->size_px);
+      const char* begin = t->text.data();
+      const char* stop = begin + t->text.size();
+      const ImVec2 size = font->CalcTextSizeA(t->size_px, FLT_MAX, 0, begin, stop);
+      float x = t->x_px, y = t->y_px;
+      if (t->align == TextAlign::centre) x -= size.x / 2;
+      else if (t->align == TextAlign::right) x -= size.x;
+      if (t->baseline == TextBaseline::middle) y -= t->size_px / 2;
+      else if (t->baseline == TextBaseline::bottom) y -= t->size_px;
+      list.AddText(font, t->size_px, at(x, y), to_imgui(t->colour), begin, stop);
+    }
+  }
+  list.PopClipRect();
+}
+
+}  // namespace sievelab
