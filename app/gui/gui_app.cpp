@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <thread>
 
@@ -187,6 +188,9 @@ int run_gui(const GuiOptions& o) {
   view.mode = preset == ViewPreset::top ? ViewMode::top : preset == ViewPreset::side ? ViewMode::side : ViewMode::orbit;
   view.samples = o.samples;
 
+  // Mesa's software renderer takes every core by default; the simulation needs one of them.
+  // (An environment that sets LP_NUM_THREADS keeps its own value.)
+  setenv("LP_NUM_THREADS", "1", 0);
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "sievelab-gui: GLFW %d: %s\n", code, text); });
   if (!glfwInit()) {
     std::fprintf(stderr, "sievelab-gui: no window system (no DISPLAY? headless: xvfb-run -a sievelab-gui ...)\n");

@@ -20,7 +20,8 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--size", size, "window size WIDTHxHEIGHT in pixels")->default_val(size);
-  app.add_option("--threads", out.threads, "threads of the simulation (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", out.threads, "threads of the simulation (0: all cores; default 1, leaving a core to "
+                                           "the window's software renderer)")->check(CLI::NonNegativeNumber);
   app.add_flag("--paused", out.paused, "open with the run paused");
   app.add_option("--speed-limit", out.speed_limit, "largest real-time factor (0: as fast as it goes)")
       ->check(CLI::NonNegativeNumber);

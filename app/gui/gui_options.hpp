@@ -15,7 +15,10 @@ struct GuiOptions {
   std::string scene = "default";     // a scene file or a preset name
   std::vector<std::string> sets;     // "section.key=value"
   int width_px = 1600, height_px = 1000;
-  int threads = 0;                   // of the simulation (0: all cores)
+  // Threads of the simulation. One by default: on this 2-core machine the other core draws
+  // the window (llvmpipe), and a fork-join step whose threads get descheduled by the renderer
+  // waits a scheduler slice at every barrier (measured: 60x slower than one thread).
+  int threads = 1;
   bool paused = false;
   double speed_limit = 0;            // largest real-time factor; 0: none
   std::string view = "oblique";

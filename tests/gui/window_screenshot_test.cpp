@@ -1,0 +1,120 @@
+// The real window, under Xvfb (Mesa llvmpipe), in scripted mode: a small bed runs to
+// t = 0.3 s, the window writes its screenshot and quits. The PNG must have the size asked
+// for and show what the window is for: the panels (ImGui's window background where the layout
+// puts them), the bed (pixels of both particle size-class colours in the 3D view) and the
+// residue curve (pixels of the current run's colour along the plot).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/gui/window_layout.hpp"
+#include "render/colour_map.hpp"
+#include "render/image.hpp"
+#include "render/plot_presets.hpp"
+
+namespace sievelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool on_path(const char* program) {
+  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+struct Rgb {
+  float r, g, b;
+};
+
+// Same hue as `c` whatever the shading: the directions of the RGB vectors agree to within
+// about 6 degrees (cos > 0.995), and the pixel is not much darker than a third of it.
+bool shaded_like(const std::array<std::uint8_t, 4>& px, const Rgb& c) {
+  const float r = px[0] / 255.0f, g = px[1] / 255.0f, b = px[2] / 255.0f;
+  const float dot = r * c.r + g * c.g + b * c.b;
+  const float np = std::sqrt(r * r + g * g + b * b), nc = std::sqrt(c.r * c.r + c.g * c.g + c.b * c.b);
+  return np > 0.3f * nc && dot / (np * nc) > 0.995f;
+}
+
+bool equals_rgb(const std::array<std::uint8_t, 4>& px, int r, int g, int b, int tolerance) {
+  return std::abs(px[0] - r) <= tolerance && std::abs(px[1] - g) <= tolerance && std::abs(px[2] - b) <= tolerance;
+}
+
+template <class Pred>
+long count_in(const RgbaImage& image, const PixelRect& rect, Pred pred) {
+  long n = 0;
+  for (int y = static_cast<int>(rect.y0); y < static_cast<int>(rect.y1) && y < image.height; ++y)
+    for (int x = static_cast<int>(rect.x0); x < static_cast<int>(rect.x1) && x < image.width; ++x) n += pred(image.at(x, y));
+  return n;
+}
+
+TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
+  const bool have_display = std::getenv("DISPLAY") != nullptr;
+  if (!have_display && !on_path("xvfb-run")) GTEST_SKIP() << "neither a DISPLAY nor xvfb-run (apt-get install xvfb)";
+  const int width = 1280, height = 800;
+  const fs::path dir = fs::path(SIEVELAB_TEST_OUT_DIR) / "window_test";
+  fs::create_directories(dir);
+  const fs::path png = dir / "window.png", log = dir / "window.log";
+  fs::remove(png);
+  // 100 spheres placed loose and not settled (settling a bed costs minutes here): they fall
+  // onto the woven mesh and the first small ones pass it before t = 0.3 s.
+  std::ostringstream command;
+  if (!have_display) command << "xvfb-run -a -s '-screen 0 1600x1000x24' ";
+  command << "'" << SIEVELAB_GUI_EXE << "' --scene default --set particles.large_count=60 --set particles.small_count=40"
+          << " --set particles.settle=false --run-for 0.3 --size " << width << "x" << height << " --screenshot '"
+          << png.string() << "' --quit --timeout 600 > '" << log.string() << "' 2>&1";
+  const int status = std::system(command.str().c_str());
+  std::ifstream log_in(log);
+  const std::string output((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << command.str() << "\n" << output;
+  std::printf("%s", output.c_str());
+
+  RgbaImage image;
+  ASSERT_TRUE(read_png(png.string(), image)) << png;
+  EXPECT_EQ(image.width, width);
+  EXPECT_EQ(image.height, height);
+  const WindowLayout layout = compute_window_layout(width, height);
+
+  // Panels: most of the control column and of the toolbar is the panels' background (the
+  // rest is widgets and text).
+  const auto panel_bg = [](const auto& px) {
+    return equals_rgb(px, kPanelBackgroundRgb[0], kPanelBackgroundRgb[1], kPanelBackgroundRgb[2], 2);
+  };
+  const double controls_area = layout.controls.width() * layout.controls.height();
+  const double toolbar_area = layout.toolbar.width() * layout.toolbar.height();
+  EXPECT_GT(count_in(image, layout.controls, panel_bg), 0.4 * controls_area);
+  EXPECT_GT(count_in(image, layout.toolbar, panel_bg), 0.3 * toolbar_area);
+  // ... and the panels have something in them: text and widgets darker than the background.
+  const auto ink = [](const auto& px) { return px[0] + px[1] + px[2] < 3 * 128; };
+  EXPECT_GT(count_in(image, layout.controls, ink), 2000);
+
+  // The bed: both size classes in the 3D view (100 spheres of 7 and 10.5 mm at ~1.3 px/mm).
+  const Palette palette;
+  const Rgb small{palette.small_particle.x(), palette.small_particle.y(), palette.small_particle.z()};
+  const Rgb large{palette.large_particle.x(), palette.large_particle.y(), palette.large_particle.z()};
+  const long small_px = count_in(image, layout.view3d, [&](const auto& px) { return shaded_like(px, small); });
+  const long large_px = count_in(image, layout.view3d, [&](const auto& px) { return shaded_like(px, large); });
+  EXPECT_GT(small_px, 200) << "small (orange) particle pixels in the 3D view";
+  EXPECT_GT(large_px, 400) << "large (blue) particle pixels in the 3D view";
+  // The plots are not drawn into the 3D view and vice versa: no particle colour among the plots.
+  EXPECT_LT(count_in(image, layout.residue_plot, [&](const auto& px) { return shaded_like(px, small); }), 50);
+
+  // The curve: the current run's colour along the plot's width (a 2 px line over 0..0.3 s);
+  // the legend's swatch alone is a few tens of pixels.
+  const PlotColour c = series_colour(0);
+  const auto curve = [&](const auto& px) {
+    return equals_rgb(px, static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+                      static_cast<int>(std::lround(c.b * 255)), 40);
+  };
+  EXPECT_GT(count_in(image, layout.residue_plot, curve), static_cast<long>(0.5 * layout.residue_plot.width()));
+  EXPECT_GT(count_in(image, layout.blocking_plot, curve), static_cast<long>(0.5 * layout.blocking_plot.width()));
+  // The scripted run reports where it got to.
+  EXPECT_NE(output.find("t = 0.3"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace sievelab
