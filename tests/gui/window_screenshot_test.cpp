@@ -98,6 +98,7 @@ TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
   const Rgb large{palette.large_particle.x(), palette.large_particle.y(), palette.large_particle.z()};
   const long small_px = count_in(image, layout.view3d, [&](const auto& px) { return shaded_like(px, small); });
   const long large_px = count_in(image, layout.view3d, [&](const auto& px) { return shaded_like(px, large); });
+  std::printf("3D view: %ld small-colour and %ld large-colour pixels\n", small_px, large_px);
   EXPECT_GT(small_px, 200) << "small (orange) particle pixels in the 3D view";
   EXPECT_GT(large_px, 400) << "large (blue) particle pixels in the 3D view";
   // The plots are not drawn into the 3D view and vice versa: no particle colour among the plots.
@@ -110,8 +111,11 @@ TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
     return equals_rgb(px, static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
                       static_cast<int>(std::lround(c.b * 255)), 40);
   };
-  EXPECT_GT(count_in(image, layout.residue_plot, curve), static_cast<long>(0.5 * layout.residue_plot.width()));
-  EXPECT_GT(count_in(image, layout.blocking_plot, curve), static_cast<long>(0.5 * layout.blocking_plot.width()));
+  const long residue_px = count_in(image, layout.residue_plot, curve);
+  const long blocking_px = count_in(image, layout.blocking_plot, curve);
+  std::printf("curve-colour pixels: residue plot %ld, blocking plot %ld\n", residue_px, blocking_px);
+  EXPECT_GT(residue_px, static_cast<long>(0.5 * layout.residue_plot.width()));
+  EXPECT_GT(blocking_px, static_cast<long>(0.5 * layout.blocking_plot.width()));
   // The scripted run reports where it got to.
   EXPECT_NE(output.find("t = 0.3"), std::string::npos) << output;
 }
