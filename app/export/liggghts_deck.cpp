@@ -188,6 +188,11 @@ std::string liggghts_deck_text(const Scene& scene, const std::vector<ExportParti
 }
 
 void export_liggghts(const Scene& scene, const std::filesystem::path& out_dir, const LiggghtsExportOptions& options) {
+  // LIGGGHTS 3.8's primitive walls are axis-aligned planes only and every wall has a finite E:
+  // refuse what the deck could not represent rather than export a different scene.
+  if (!scene.plane.empty()) throw std::runtime_error("[[plane]] walls are not exported to LIGGGHTS (remove them)");
+  if (scene.wall.rigid)
+    throw std::runtime_error("wall.rigid = true has no LIGGGHTS equivalent (set wall.youngs_modulus_pa instead)");
   std::filesystem::create_directories(out_dir);
   const std::vector<ExportParticle> particles = export_particles(scene, options.threads);
   const double dt_s = export_dt_s(scene);
