@@ -3,8 +3,16 @@
 // last build, so no contact is missed in between. At each build the particles are sorted by
 // cell (memory locality) and sieved ones are dropped; the tangential history of every pair in
 // contact is carried over by the particles' stable ids.
+//
+// Blocks (for a force pass that is the same on any number of threads): the sorted particles
+// are cut into a fixed number of contiguous blocks, chosen from the particle count alone.
+// Cells are ordered with x slowest, so a block is a slab across the column and few pairs
+// cross from one block into the next. A pair whose two particles lie in one block is summed
+// straight into both particles (owner order), a "cross" pair's result goes through a slot that
+// the later block reads first; the summation order of every force is fixed by the list alone.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/sim/particles.hpp"
@@ -13,21 +21,38 @@ namespace sievelab {
 
 struct VerletList {
   double skin_m = 0;
-  // pairs in CSR form over the owner i: pairs of i are [offset[i], offset[i+1]), partner j > i
-  std::vector<std::uint32_t> offset;   // (n + 1)
-  std::vector<std::uint32_t> owner;    // (pairs)
-  std::vector<std::uint32_t> partner;  // (pairs)
-  std::vector<double> xi;              // (pairs x 3) tangential history
-  // incidence for the gather: pairs touching particle p are inc_pair[inc_offset[p] .. inc_offset[p+1]),
-  // in increasing pair order; the high bit marks p as the partner (j) of the pair
-  std::vector<std::uint32_t> inc_offset;  // (n + 1)
-  std::vector<std::uint32_t> inc_pair;    // (2 x pairs)
+  // pairs in CSR form over the owner i: pairs of i are [offset[i], offset[i+1]), partners j > i
+  // in increasing order; [cross_begin[i], offset[i+1]) are those whose partner is in a later block
+  std::vector<std::uint32_t> offset;       // (n + 1)
+  std::vector<std::uint32_t> owner;        // (pairs)
+  std::vector<std::uint32_t> partner;      // (pairs)
+  std::vector<double> xi;                  // (pairs x 3) tangential history, 0 when not touching
+  std::vector<std::uint8_t> touching;      // (pairs) xi may be non-zero (0: it is zero)
+  std::vector<std::uint32_t> block_start;  // (blocks + 1) first particle of each block
+  std::vector<std::uint32_t> cross_begin;  // (n)
+  std::vector<std::uint32_t> cross_slot;   // (n) slot of i's first cross pair; the rest follow
+  // cross pairs by partner: those of particle p are cross_in[cross_in_offset[p] ..
+  // cross_in_offset[p+1]), slot numbers in increasing owner order
+  std::vector<std::uint32_t> cross_in_offset;  // (n + 1)
+  std::vector<std::uint32_t> cross_in;         // (cross pairs)
+  std::vector<std::uint32_t> cross_pair;       // (cross pairs) slot -> pair index
   std::uint64_t builds = 0;
 
+  // work space of the rebuild, kept so that a rebuild allocates nothing once warm
+  struct Scratch {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> old;  // (pair key by ids, old pair index)
+    std::vector<double> old_xi;
+    std::vector<std::uint32_t> living, cell_start, cell_index, order, fill;
+  } scratch;
+
   std::size_t pairs() const { return owner.size(); }
+  std::size_t cross_pairs() const { return cross_pair.size(); }
+  int blocks() const { return static_cast<int>(block_start.size()) - 1; }
 };
 
-inline constexpr std::uint32_t kPartnerBit = 0x80000000u;
+// Blocks for n particles: 2 up to 16,384 particles, then one more pair per 16,384 (at most
+// 64); a function of n alone, never of the thread count.
+int block_count(std::size_t n);
 
 // Rebuilds the list. Particles with alive[i] == 0 are removed; the rest are reordered by cell.
 // alive is resized to the new particle count (all 1).

@@ -31,12 +31,23 @@ struct Particles {
   std::vector<std::uint32_t> id;        // stable id, 0..n0-1 in creation order
   std::vector<SizeClass> size_class;
   std::vector<WallHistory> wall;        // (n x kWallSlots)
+  std::vector<std::uint8_t> wall_live;  // (n) at least the number of used slots of wall (0: skip them)
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
   // Keeps the particles whose keep[i] is true, in the order given by order (a permutation of a
   // subset of indices): the neighbour list uses it to sort by cell and drop sieved particles.
   void reorder(const std::vector<std::uint32_t>& order);
+
+  // work space of reorder (swapped with the vectors it permutes, so nothing is allocated
+  // once warm); not part of the state
+  struct Spare {
+    std::vector<double> real;
+    std::vector<std::uint32_t> ids;
+    std::vector<SizeClass> classes;
+    std::vector<WallHistory> wall;
+    std::vector<std::uint8_t> live;
+  } spare;
 };
 
 }  // namespace sievelab

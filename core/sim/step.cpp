@@ -6,12 +6,24 @@
 //   5. kick the second half step
 //   6. sieve: count and remove particles that passed below the mesh
 // Forces use the half-step velocity for the dashpots (as LIGGGHTS' nve/sphere does).
+//
+// Work per step, in three parallel passes over fixed blocks of particles (verlet_list.hpp):
+//   A  kick + drift, largest displacement, NaN check;
+//   B  the pairs that cross from a block into a later one, results into slots;
+//   C  per block, in particle order: start each particle's sums with its cross slots, then
+//      for each owner i its pairs inside the block, summed straight into i and its partner
+//      (Newton's third law, the partner's sum is not final until its own turn), its own cross
+//      slots, gravity, walls and mesh, the second kick and the sieve's checks.
+// Only pairs in contact are evaluated (a distance test first); the summation order of every
+// sum is fixed by the list, never by the thread count, so 1 and 2 threads agree bit for bit.
+// Pass C is specialised at compile time on the scene's features (mesh kind, column, planes):
+// what a scene does not have is not in its loop.
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <mutex>
 #include <sstream>
 
+#include "core/mesh/mesh_features.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/world.hpp"
 
@@ -28,9 +40,13 @@ struct WallHit {
 };
 constexpr int kMaxHits = kMaxMeshContacts + 2 + 16;
 
-void combine(Guard& into, const Guard& part, std::mutex& m) {
-  std::lock_guard<std::mutex> lock(m);
-  // max with ties broken by the smaller id: the same for any split of the work
+// Pass C's template parameter for the mesh: a kind, or kAnyKind for the generic pass that
+// tests every feature at run time (the yardstick of the specialised ones, World::generic_step).
+constexpr int kind_code(MeshKind k) { return static_cast<int>(k); }
+constexpr int kAnyKind = -1;
+
+// max with ties broken by the smaller id: the same for any split of the work
+void combine(Guard& into, const Guard& part) {
   if (part.worst_overlap > into.worst_overlap ||
       (part.worst_overlap == into.worst_overlap && part.worst_overlap_id >= 0 &&
        (into.worst_overlap_id < 0 || part.worst_overlap_id < into.worst_overlap_id))) {
@@ -39,170 +55,390 @@ void combine(Guard& into, const Guard& part, std::mutex& m) {
   }
   if (part.nan_id >= 0 && (into.nan_id < 0 || part.nan_id < into.nan_id)) into.nan_id = part.nan_id;
   into.max_disp2 = std::max(into.max_disp2, part.max_disp2);
+  into.sieve_flag = into.sieve_flag || part.sieve_flag;
 }
 
-void note_overlap(Guard& g, double ratio, long id) {
+inline void note_overlap(Guard& g, double ratio, long id) {
   if (ratio > g.worst_overlap || (ratio == g.worst_overlap && id < g.worst_overlap_id)) {
     g.worst_overlap = ratio;
     g.worst_overlap_id = id;
   }
 }
 
-// Particle-particle contacts over the half list; each pair's result goes to its own slot.
-void pair_forces(World& w, Guard& guard, std::mutex& m) {
-  Particles& p = w.state.particles;
-  VerletList& list = w.state.neighbours;
-  const ContactLaw law = w.model.particle_law;
-  const double dt = w.model.dt_s;
-  w.pair_out.resize(8 * list.pairs());
-  double* out_all = w.pair_out.data();
-  w.pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) {
-    Guard local;
-    for (std::size_t i = b; i < e; ++i) {
-      for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-        const std::uint32_t j = list.partner[k];
-        double* out = out_all + 8 * static_cast<std::size_t>(k);
-        double* xi_k = &list.xi[3 * static_cast<std::size_t>(k)];
-        const Vec3 d(p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]);
-        const double rsum = p.radius[i] + p.radius[j];
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= rsum * rsum) {
-          std::fill(out, out + 8, 0.0);
-          xi_k[0] = xi_k[1] = xi_k[2] = 0;
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const Vec3 n = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
-        const double overlap = rsum - dist;
-        const Vec3 wi(p.wx[i], p.wy[i], p.wz[i]), wj(p.wx[j], p.wy[j], p.wz[j]);
-        const Vec3 v_rel = Vec3(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.vz[i] - p.vz[j]) -
-                           (p.radius[i] * wi + p.radius[j] * wj).cross(n);
-        const double r_eff = p.radius[i] * p.radius[j] / rsum;
-        const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-        Vec3 xi(xi_k[0], xi_k[1], xi_k[2]);
-        const ContactForce c = hertz_mindlin(law, overlap, r_eff, m_eff, n, v_rel, xi, dt);
-        xi_k[0] = xi.x(); xi_k[1] = xi.y(); xi_k[2] = xi.z();
-        const Vec3 nt = n.cross(c.tangential);
-        out[0] = c.force.x(); out[1] = c.force.y(); out[2] = c.force.z();
-        out[3] = nt.x(); out[4] = nt.y(); out[5] = nt.z();
-        out[6] = c.dissipated_j;
-        out[7] = c.elastic_j;
-        note_overlap(local, overlap / std::min(p.radius[i], p.radius[j]), p.id[i]);
-      }
-    }
-    combine(guard, local, m);
-  });
+// Particles [begin, end) of the blocks a thread takes: contiguous runs of whole blocks.
+struct Range {
+  int block_begin, block_end;
+  std::uint32_t begin, end;
+};
+Range thread_range(const VerletList& l, int t, int threads) {
+  const int blocks = l.blocks();
+  Range r;
+  r.block_begin = blocks * t / threads;
+  r.block_end = blocks * (t + 1) / threads;
+  r.begin = l.block_start[r.block_begin];
+  r.end = l.block_start[r.block_end];
+  return r;
 }
 
-// Walls, shutter, planes and mesh of one particle, in a fixed order.
-int wall_hits(const World& w, std::size_t i, WallHit* hits) {
-  const Model& model = w.model;
-  const State& s = w.state;
-  const Particles& p = s.particles;
-  const double r = p.radius[i];
-  const double zm = s.vibration.z_m(), vzm = s.vibration.vz_mps();
-  int n = 0;
-  if (model.column) {
-    const double rho = std::hypot(p.x[i], p.y[i]);
-    const double overlap = rho + r - model.column_radius_m;
-    if (overlap > 0 && rho > 0)
-      hits[n++] = {kKeyColumn, Vec3(-p.x[i] / rho, -p.y[i] / rho, 0), overlap, r, vzm};
+// Everything pass C needs that is fixed for one step.
+struct PassConstants {
+  double dt, h, g;
+  double zm, vzm;          // mesh (and column) position and velocity at t + dt
+  double shutter_top;      // shutter top surface, lab frame
+  bool shutter;
+  bool kick;               // second half kick and sieve checks (false: forces only)
+  double below;            // lab-frame z under which a particle has passed the mesh
+};
+
+// Raw pointers to the particle arrays and the list, taken once per pass: stores through the
+// byte-sized flags would otherwise make the compiler reload every vector's data pointer.
+struct View {
+  double *__restrict x, *__restrict y, *__restrict z, *__restrict vx, *__restrict vy, *__restrict vz;
+  double *__restrict wx, *__restrict wy, *__restrict wz, *__restrict fx, *__restrict fy, *__restrict fz;
+  double *__restrict tx, *__restrict ty, *__restrict tz;
+  const double *__restrict radius, *__restrict mass, *__restrict inv_mass, *__restrict inv_inertia;
+  double *__restrict dissipated, *__restrict work_in;
+  std::uint8_t* __restrict wall_live;
+  double* __restrict xi;
+  std::uint8_t* __restrict touching;
+  const std::uint32_t *__restrict partner, *__restrict offset, *__restrict cross_begin;
+};
+View view_of(Particles& p, VerletList& l) {
+  return {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),     p.vz.data(),
+          p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(),     p.fz.data(),
+          p.tx.data(), p.ty.data(), p.tz.data(), p.radius.data(), p.mass.data(), p.inv_mass.data(),
+          p.inv_inertia.data(), p.dissipated.data(), p.work_in.data(), p.wall_live.data(), l.xi.data(),
+          l.touching.data(), l.partner.data(), l.offset.data(), l.cross_begin.data()};
+}
+
+// Particle-particle contact of the pair k = (i, j); false when not touching.
+inline bool pair_contact(const View& p, const ContactLaw& law, double dt, std::uint32_t i, std::uint32_t j,
+                         std::size_t k, ContactForce& c, Vec3& n, double& overlap) {
+  const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+  const double rsum = p.radius[i] + p.radius[j];
+  const double dist2 = dx * dx + dy * dy + dz * dz;
+  double* xi_k = &p.xi[3 * k];
+  if (dist2 >= rsum * rsum) {
+    if (p.touching[k]) {  // the contact ended: forget its spring
+      xi_k[0] = xi_k[1] = xi_k[2] = 0;
+      p.touching[k] = 0;
+    }
+    return false;
   }
-  if (s.shutter_closed) {
-    const double overlap = (zm + model.shutter_z_m) + r - p.z[i];
+  const Vec3 d(dx, dy, dz);
+  const double dist = std::sqrt(dist2);
+  n = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
+  overlap = rsum - dist;
+  const Vec3 wi(p.wx[i], p.wy[i], p.wz[i]), wj(p.wx[j], p.wy[j], p.wz[j]);
+  const Vec3 v_rel = Vec3(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.vz[i] - p.vz[j]) -
+                     (p.radius[i] * wi + p.radius[j] * wj).cross(n);
+  const double r_eff = p.radius[i] * p.radius[j] / rsum;
+  const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+  Vec3 xi(xi_k[0], xi_k[1], xi_k[2]);
+  c = hertz_mindlin(law, overlap, r_eff, m_eff, n, v_rel, xi, dt);
+  xi_k[0] = xi.x(); xi_k[1] = xi.y(); xi_k[2] = xi.z();
+  p.touching[k] = 1;
+  return true;
+}
+
+// Pass B: the cross pairs owned by particles [begin, end), results into their slots
+// (force on the owner, n x F_t, half the dissipated and half the elastic energy).
+[[gnu::flatten]] void cross_pairs(World& w, std::uint32_t begin, std::uint32_t end, Guard& guard) {
+  Particles& particles = w.state.particles;
+  VerletList& list = w.state.neighbours;
+  const View p = view_of(particles, list);
+  const ContactLaw& law = w.model.particle_law;
+  const double dt = w.model.dt_s;
+  double* out_all = w.cross_out.data();
+  for (std::uint32_t i = begin; i < end; ++i) {
+    std::uint32_t slot = list.cross_slot[i];
+    for (std::uint32_t k = list.cross_begin[i]; k < list.offset[i + 1]; ++k, ++slot) {
+      const std::uint32_t j = list.partner[k];
+      ContactForce c;
+      Vec3 n;
+      double overlap;
+      if (!pair_contact(p, law, dt, i, j, k, c, n, overlap)) continue;
+      const Vec3 nt = n.cross(c.tangential);
+      double* out = out_all + 8 * static_cast<std::size_t>(slot);
+      out[0] = c.force.x(); out[1] = c.force.y(); out[2] = c.force.z();
+      out[3] = nt.x(); out[4] = nt.y(); out[5] = nt.z();
+      out[6] = 0.5 * c.dissipated_j;
+      out[7] = 0.5 * c.elastic_j;
+      note_overlap(guard, overlap / std::min(p.radius[i], p.radius[j]), particles.id[i]);
+    }
+  }
+}
+
+// Walls, shutter, planes and mesh of one particle, in a fixed order. Mesh kind, column and
+// planes are template parameters: a scene without them has no code for them here.
+template <int Kind, bool Column, bool Planes>
+int wall_hits(const Model& model, const View& p, const PassConstants& pc, std::size_t i, WallHit* hits) {
+  const double r = p.radius[i];
+  const double zm = pc.zm, vzm = pc.vzm;
+  int n = 0;
+  if (Column && (Kind != kAnyKind || model.column)) {
+    // hypot only near the wall: far inside, x^2 + y^2 is below (R - r)^2 by more than any
+    // rounding of either (the margin is 1e-9 relative), so the test below could not pass
+    const double inner = model.column_radius_m - r;
+    if (!(inner > 0) || p.x[i] * p.x[i] + p.y[i] * p.y[i] > inner * inner * (1 - 1e-9)) {
+      const double rho = std::hypot(p.x[i], p.y[i]);
+      const double overlap = rho + r - model.column_radius_m;
+      if (overlap > 0 && rho > 0)
+        hits[n++] = {kKeyColumn, Vec3(-p.x[i] / rho, -p.y[i] / rho, 0), overlap, r, vzm};
+    }
+  }
+  if (pc.shutter) {
+    const double overlap = pc.shutter_top + r - p.z[i];
     if (overlap > 0) hits[n++] = {kKeyShutter, Vec3(0, 0, 1), overlap, r, vzm};
   }
-  for (std::size_t k = 0; k < model.planes.size(); ++k) {
-    const Plane& pl = model.planes[k];
-    const double dist = (Vec3(p.x[i], p.y[i], p.z[i]) - pl.point).dot(pl.normal);
-    if (dist < r) hits[n++] = {kKeyPlane0 + k, pl.normal, r - dist, r, 0.0};
+  if constexpr (Planes) {
+    for (std::size_t k = 0; k < model.planes.size(); ++k) {
+      const Plane& pl = model.planes[k];
+      const double dist = (Vec3(p.x[i], p.y[i], p.z[i]) - pl.point).dot(pl.normal);
+      if (dist < r) hits[n++] = {kKeyPlane0 + k, pl.normal, r - dist, r, 0.0};
+    }
   }
-  if (model.mesh.kind != MeshKind::none && p.z[i] - r < zm + model.mesh.top_z_m) {
-    MeshContact mc[kMaxMeshContacts];
-    const int m = mesh_contacts(model.mesh, Vec3(p.x[i], p.y[i], p.z[i] - zm), r, mc);
-    for (int k = 0; k < m; ++k)
-      hits[n++] = {kKeyMeshBit | mc[k].feature, mc[k].normal, mc[k].overlap_m, mc[k].hertz_radius_m, vzm};
+  if constexpr (Kind == kind_code(MeshKind::floor)) {
+    // mesh_contacts' floor case, inlined (same tests, same numbers)
+    if (p.z[i] - r < zm + model.mesh.top_z_m) {
+      const Vec3 c(p.x[i], p.y[i], p.z[i] - zm);
+      constexpr double kFar_m = 1e6;
+      if (std::abs(c.x()) < kFar_m && std::abs(c.y()) < kFar_m && std::abs(c.z()) < kFar_m && r > 0 && c.z() < r) {
+        constexpr std::uint64_t kFloor = kKeyMeshBit | mesh_feature_id(MeshFeatureType::floor, 0, 0, 0);
+        hits[n++] = {kFloor, Vec3(0, 0, 1), r - c.z(), r, vzm};
+      }
+    }
+  } else if constexpr (Kind != kind_code(MeshKind::none)) {
+    if ((Kind != kAnyKind || model.mesh.kind != MeshKind::none) && p.z[i] - r < zm + model.mesh.top_z_m) {
+      MeshContact mc[kMaxMeshContacts];
+      const int m = mesh_contacts(model.mesh, Vec3(p.x[i], p.y[i], p.z[i] - zm), r, mc);
+      for (int k = 0; k < m; ++k)
+        hits[n++] = {kKeyMeshBit | mc[k].feature, mc[k].normal, mc[k].overlap_m, mc[k].hertz_radius_m, vzm};
+    }
   }
   return n;
 }
 
-// Gathers the pair results, adds gravity and the wall contacts, writes force and torque.
-void particle_forces(World& w, Guard& guard, std::mutex& m) {
+// Pass C over one block: see the file's head.
+// flatten: the contact law, the pair and the wall code inlined into the loop (the mesh
+// kernels, in their own files, are not).
+template <int Kind, bool Column, bool Planes>
+[[gnu::flatten]] void block_pass(World& w, const PassConstants& pc, int block, Guard& guard) {
   Particles& p = w.state.particles;
-  const VerletList& list = w.state.neighbours;
-  const ContactLaw law = w.model.wall_law;
-  const double dt = w.model.dt_s, g = w.model.g_mps2;
-  w.elastic.resize(p.size());
-  const double* pair_out = w.pair_out.data();
-  w.pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) {
-    Guard local;
-    WallHit hits[kMaxHits];
-    for (std::size_t i = b; i < e; ++i) {
-      const double r = p.radius[i];
-      Vec3 f(0, 0, 0), t(0, 0, 0);
-      double dissipated = 0, elastic = 0, work = 0;
-      for (std::uint32_t q = list.inc_offset[i]; q < list.inc_offset[i + 1]; ++q) {
-        const std::uint32_t code = list.inc_pair[q];
-        const double* o = pair_out + 8 * static_cast<std::size_t>(code & ~kPartnerBit);
-        const Vec3 fk(o[0], o[1], o[2]);
-        if (code & kPartnerBit) f -= fk; else f += fk;
-        t -= r * Vec3(o[3], o[4], o[5]);
-        dissipated += 0.5 * o[6];
-        elastic += 0.5 * o[7];
-      }
-      f.z() -= p.mass[i] * g;
+  VerletList& list = w.state.neighbours;
+  const ContactLaw& plaw = w.model.particle_law;
+  const ContactLaw& wlaw = w.model.wall_law;
+  const double dt = pc.dt, h = pc.h;
+  const std::uint32_t begin = list.block_start[block], end = list.block_start[block + 1];
+  const double* cross = w.cross_out.data();
+  double* __restrict elastic_sum = w.elastic.data();
+  double* __restrict dissipated_sum = w.dissipated_step.data();
+  const View v = view_of(p, list);
+  WallHistory* __restrict wall = p.wall.data();
+  const std::uint32_t* __restrict id = p.id.data();
+  const std::uint32_t *__restrict cross_in_offset = list.cross_in_offset.data(), *__restrict cross_in = list.cross_in.data();
+  const std::uint32_t *__restrict cross_pair = list.cross_pair.data(), *__restrict cross_slot = list.cross_slot.data();
 
-      const int nh = wall_hits(w, i, hits);
-      WallHistory* slots = &p.wall[i * kWallSlots];
+  // 1. every particle's sums start with the cross pairs it is the partner of (owner order)
+  for (std::uint32_t q = begin; q < end; ++q) {
+    Vec3 f(0, 0, 0), t(0, 0, 0);
+    double dissipated = 0, elastic = 0;
+    const double r = v.radius[q];
+    for (std::uint32_t s = cross_in_offset[q]; s < cross_in_offset[q + 1]; ++s) {
+      const std::uint32_t slot = cross_in[s];
+      if (!v.touching[cross_pair[slot]]) continue;
+      const double* o = cross + 8 * static_cast<std::size_t>(slot);
+      f -= Vec3(o[0], o[1], o[2]);
+      t -= r * Vec3(o[3], o[4], o[5]);
+      dissipated += o[6];
+      elastic += o[7];
+    }
+    v.fx[q] = f.x(); v.fy[q] = f.y(); v.fz[q] = f.z();
+    v.tx[q] = t.x(); v.ty[q] = t.y(); v.tz[q] = t.z();
+    dissipated_sum[q] = dissipated;
+    elastic_sum[q] = elastic;
+  }
+
+  WallHit hits[kMaxHits];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const double r = v.radius[i];
+    Vec3 f(v.fx[i], v.fy[i], v.fz[i]), t(v.tx[i], v.ty[i], v.tz[i]);
+    double dissipated = dissipated_sum[i], elastic = elastic_sum[i], work = 0;
+    // 2. pairs inside the block: into i here, into j (a later particle) in memory
+    for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
+      const std::uint32_t j = v.partner[k];
+      ContactForce c;
+      Vec3 n;
+      double overlap;
+      if (!pair_contact(v, plaw, dt, i, j, k, c, n, overlap)) continue;
+      const Vec3 nt = n.cross(c.tangential);
+      const double half_dissipated = 0.5 * c.dissipated_j, half_elastic = 0.5 * c.elastic_j;
+      f += c.force;
+      t -= r * nt;
+      dissipated += half_dissipated;
+      elastic += half_elastic;
+      v.fx[j] -= c.force.x(); v.fy[j] -= c.force.y(); v.fz[j] -= c.force.z();
+      const double rj = v.radius[j];
+      v.tx[j] -= rj * nt.x(); v.ty[j] -= rj * nt.y(); v.tz[j] -= rj * nt.z();
+      dissipated_sum[j] += half_dissipated;
+      elastic_sum[j] += half_elastic;
+      note_overlap(guard, overlap / std::min(r, rj), id[i]);
+    }
+    // 3. its cross pairs, from the slots pass B filled
+    std::uint32_t slot = cross_slot[i];
+    for (std::uint32_t k = v.cross_begin[i]; k < v.offset[i + 1]; ++k, ++slot) {
+      if (!v.touching[k]) continue;
+      const double* o = cross + 8 * static_cast<std::size_t>(slot);
+      f += Vec3(o[0], o[1], o[2]);
+      t -= r * Vec3(o[3], o[4], o[5]);
+      dissipated += o[6];
+      elastic += o[7];
+    }
+    // 4. gravity, walls, mesh
+    f.z() -= v.mass[i] * pc.g;
+    const int nh = wall_hits<Kind, Column, Planes>(w.model, v, pc, i, hits);
+    if (nh > 0 || v.wall_live[i]) {
+      WallHistory* slots = &wall[i * kWallSlots];
       for (int s = 0; s < kWallSlots; ++s) {  // forget contacts that ended
         if (slots[s].key == 0) continue;
         bool live = false;
-        for (int h = 0; h < nh; ++h) live |= hits[h].key == slots[s].key;
+        for (int hh = 0; hh < nh; ++hh) live |= hits[hh].key == slots[s].key;
         if (!live) slots[s] = WallHistory{};
       }
-      const Vec3 v(p.vx[i], p.vy[i], p.vz[i]), omega(p.wx[i], p.wy[i], p.wz[i]);
-      for (int h = 0; h < nh; ++h) {
-        const WallHit& hit = hits[h];
-        WallHistory* slot = nullptr;
-        for (int s = 0; s < kWallSlots && !slot; ++s)
-          if (slots[s].key == hit.key) slot = &slots[s];
-        for (int s = 0; s < kWallSlots && !slot; ++s)
-          if (slots[s].key == 0) { slot = &slots[s]; slot->key = hit.key; }
-        Vec3 xi = slot ? Vec3(slot->xi[0], slot->xi[1], slot->xi[2]) : Vec3(0, 0, 0);
+      const Vec3 vel(v.vx[i], v.vy[i], v.vz[i]), omega(v.wx[i], v.wy[i], v.wz[i]);
+      for (int hh = 0; hh < nh; ++hh) {
+        const WallHit& hit = hits[hh];
+        WallHistory* wslot = nullptr;
+        for (int s = 0; s < kWallSlots && !wslot; ++s)
+          if (slots[s].key == hit.key) wslot = &slots[s];
+        for (int s = 0; s < kWallSlots && !wslot; ++s)
+          if (slots[s].key == 0) { wslot = &slots[s]; wslot->key = hit.key; }
+        Vec3 xi = wslot ? Vec3(wslot->xi[0], wslot->xi[1], wslot->xi[2]) : Vec3(0, 0, 0);
         const Vec3 v_wall(0, 0, hit.wall_vz_mps);
-        const Vec3 v_rel = v - r * omega.cross(hit.normal) - v_wall;
-        const ContactForce c = hertz_mindlin(law, hit.overlap_m, hit.r_eff_m, p.mass[i], hit.normal, v_rel, xi, dt);
-        if (slot) { slot->xi[0] = xi.x(); slot->xi[1] = xi.y(); slot->xi[2] = xi.z(); }
+        const Vec3 v_rel = vel - r * omega.cross(hit.normal) - v_wall;
+        const ContactForce c = hertz_mindlin(wlaw, hit.overlap_m, hit.r_eff_m, v.mass[i], hit.normal, v_rel, xi, dt);
+        if (wslot) { wslot->xi[0] = xi.x(); wslot->xi[1] = xi.y(); wslot->xi[2] = xi.z(); }
         f += c.force;
         t -= r * hit.normal.cross(c.tangential);
         dissipated += c.dissipated_j;
         elastic += c.elastic_j;
         work += c.force.dot(v_wall) * dt;  // power the moving wall puts into the particle
-        note_overlap(local, hit.overlap_m / r, p.id[i]);
+        note_overlap(guard, hit.overlap_m / r, id[i]);
       }
-      p.fx[i] = f.x(); p.fy[i] = f.y(); p.fz[i] = f.z();
-      p.tx[i] = t.x(); p.ty[i] = t.y(); p.tz[i] = t.z();
-      w.elastic[i] = elastic;
-      p.dissipated[i] += dissipated;
-      p.work_in[i] += work;
+      int live = 0;
+      for (int s = 0; s < kWallSlots; ++s) live += slots[s].key != 0;
+      v.wall_live[i] = static_cast<std::uint8_t>(live);
     }
-    combine(guard, local, m);
-  });
+    v.fx[i] = f.x(); v.fy[i] = f.y(); v.fz[i] = f.z();
+    v.tx[i] = t.x(); v.ty[i] = t.y(); v.tz[i] = t.z();
+    elastic_sum[i] = elastic;
+    v.dissipated[i] += dissipated;
+    v.work_in[i] += work;
+    if (!pc.kick) continue;
+    // 5. the second half kick: i's force is final
+    v.vx[i] += h * v.fx[i] * v.inv_mass[i];
+    v.vy[i] += h * v.fy[i] * v.inv_mass[i];
+    v.vz[i] += h * v.fz[i] * v.inv_mass[i];
+    v.wx[i] += h * v.tx[i] * v.inv_inertia[i];
+    v.wy[i] += h * v.ty[i] * v.inv_inertia[i];
+    v.wz[i] += h * v.tz[i] * v.inv_inertia[i];
+    // 6. the sieve's cases, flagged for the serial pass (sieve()) that acts on them
+    const double zi = v.z[i];
+    bool flag = zi > w.model.domain_top_m || zi < w.model.domain_bottom_m || zi + r < pc.below;
+    if (Column && (Kind != kAnyKind || w.model.column)) {
+      const double lim = w.model.column_radius_m + 0.5 * r;
+      flag = flag || v.x[i] * v.x[i] + v.y[i] * v.y[i] > lim * lim * (1 - 1e-9);
+    }
+    guard.sieve_flag = guard.sieve_flag || flag;
+  }
 }
 
-void kick(World& w, Guard* guard, std::mutex& m, bool drift) {
+using BlockPass = void (*)(World&, const PassConstants&, int, Guard&);
+
+template <int Kind>
+BlockPass pick_pass(bool column, bool planes) {
+  if (column) return planes ? &block_pass<Kind, true, true> : &block_pass<Kind, true, false>;
+  return planes ? &block_pass<Kind, false, true> : &block_pass<Kind, false, false>;
+}
+
+BlockPass pick_pass(const Model& m, bool generic) {
+  // the generic pass (every feature tested at run time) is the specialised passes' yardstick
+  if (generic) return &block_pass<kAnyKind, true, true>;
+  const bool planes = !m.planes.empty();
+  switch (m.mesh.kind) {
+    case MeshKind::woven: return pick_pass<kind_code(MeshKind::woven)>(m.column, planes);
+    case MeshKind::plate: return pick_pass<kind_code(MeshKind::plate)>(m.column, planes);
+    case MeshKind::bead: return pick_pass<kind_code(MeshKind::bead)>(m.column, planes);
+    case MeshKind::floor: return pick_pass<kind_code(MeshKind::floor)>(m.column, planes);
+    case MeshKind::none: return pick_pass<kind_code(MeshKind::none)>(m.column, planes);
+  }
+  return nullptr;
+}
+
+// Passes B and C, and the guards of both.
+void force_passes(World& w, Guard& guard, bool kick) {
+  State& s = w.state;
+  const Model& m = w.model;
+  VerletList& list = s.neighbours;
+  const std::size_t n = s.particles.size();
+  w.cross_out.resize(8 * list.cross_pairs());
+  w.elastic.resize(n);
+  w.dissipated_step.resize(n);
+  if (s.particles.wall_live.size() != n) s.particles.wall_live.assign(n, kWallSlots);
+  PassConstants pc;
+  pc.dt = m.dt_s;
+  pc.h = 0.5 * m.dt_s;
+  pc.g = m.g_mps2;
+  pc.zm = s.vibration.z_m();
+  pc.vzm = s.vibration.vz_mps();
+  pc.shutter = s.shutter_closed;
+  pc.shutter_top = pc.zm + m.shutter_z_m;
+  pc.kick = kick;
+  pc.below = pc.zm + m.mesh.bottom_z_m;
+  const BlockPass pass = pick_pass(m, w.generic_step);
+  std::array<Guard, kMaxThreads>& parts = w.thread_guards;
+  for (Guard& g : parts) g = Guard{};
+  const int threads = std::min(w.pool->size(), kMaxThreads);
+  if (list.cross_pairs() > 0) {
+    w.pool->run([&](int t, int) {
+      if (t >= threads) return;
+      const Range r = thread_range(list, t, threads);
+      cross_pairs(w, r.begin, r.end, parts[t]);
+    });
+  }
+  w.pool->run([&](int t, int) {
+    if (t >= threads) return;
+    const Range r = thread_range(list, t, threads);
+    for (int b = r.block_begin; b < r.block_end; ++b) pass(w, pc, b, parts[t]);
+  });
+  for (int t = 0; t < threads; ++t) combine(guard, parts[t]);
+  if (!kick) {
+    // A forces-only pass may be undone by its caller (reset_energy_ledger puts the histories
+    // back): mark every history as possibly live, the next step tidies up.
+    std::fill(list.touching.begin(), list.touching.end(), std::uint8_t{1});
+    std::fill(s.particles.wall_live.begin(), s.particles.wall_live.end(), static_cast<std::uint8_t>(kWallSlots));
+  }
+}
+
+// Pass A.
+void kick_drift(World& w, Guard& guard) {
   Particles& p = w.state.particles;
+  const VerletList& list = w.state.neighbours;
   const double dt = w.model.dt_s, h = 0.5 * dt;
-  w.pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) {
-    Guard local;
-    for (std::size_t i = b; i < e; ++i) {
+  std::array<Guard, kMaxThreads>& parts = w.thread_guards;
+  for (Guard& g : parts) g = Guard{};
+  const int threads = std::min(w.pool->size(), kMaxThreads);
+  w.pool->run([&](int t, int) {
+    if (t >= threads) return;
+    const Range r = thread_range(list, t, threads);
+    Guard& local = parts[t];
+    for (std::size_t i = r.begin; i < r.end; ++i) {
       p.vx[i] += h * p.fx[i] * p.inv_mass[i];
       p.vy[i] += h * p.fy[i] * p.inv_mass[i];
       p.vz[i] += h * p.fz[i] * p.inv_mass[i];
       p.wx[i] += h * p.tx[i] * p.inv_inertia[i];
       p.wy[i] += h * p.ty[i] * p.inv_inertia[i];
       p.wz[i] += h * p.tz[i] * p.inv_inertia[i];
-      if (!drift) continue;
       p.x[i] += dt * p.vx[i];
       p.y[i] += dt * p.vy[i];
       p.z[i] += dt * p.vz[i];
@@ -214,8 +450,8 @@ void kick(World& w, Guard* guard, std::mutex& m, bool drift) {
         local.max_disp2 = d2;
       }
     }
-    if (guard) combine(*guard, local, m);
   });
+  for (int t = 0; t < threads; ++t) combine(guard, parts[t]);
 }
 
 [[noreturn]] void stop(const World& w, long particle_id, const std::string& cause) {
@@ -227,6 +463,7 @@ void kick(World& w, Guard* guard, std::mutex& m, bool drift) {
 }
 
 // Counts and removes what passed below the mesh; checks that nothing left the domain.
+// Runs only when pass C flagged a particle (its tests there are the same or wider).
 void sieve(World& w) {
   State& s = w.state;
   Particles& p = s.particles;
@@ -259,26 +496,22 @@ void sieve(World& w) {
 void rebuild_neighbours(World& w) {
   State& s = w.state;
   if (s.alive.size() != s.particles.size()) s.alive.assign(s.particles.size(), 1);
+  if (s.particles.wall_live.size() != s.particles.size()) s.particles.wall_live.assign(s.particles.size(), kWallSlots);
   build_verlet_list(s.neighbours, s.particles, s.alive);
 }
 
-void compute_forces(World& w, Guard& guard) {
-  std::mutex m;
-  pair_forces(w, guard, m);
-  particle_forces(w, guard, m);
-}
+void compute_forces(World& w, Guard& guard) { force_passes(w, guard, /*kick=*/false); }
 
 void step_world(World& w) {
   State& s = w.state;
-  std::mutex m;
   Guard guard;
-  kick(w, &guard, m, /*drift=*/true);
+  kick_drift(w, guard);
   if (guard.nan_id >= 0) stop(w, guard.nan_id, "position or velocity is not a number (NaN/inf)");
   s.vibration.advance(w.model.dt_s);
   const double half_skin = 0.5 * s.neighbours.skin_m;
   if (guard.max_disp2 > half_skin * half_skin) rebuild_neighbours(w);
   Guard forces;
-  compute_forces(w, forces);
+  force_passes(w, forces, /*kick=*/true);
   if (forces.worst_overlap > w.model.overlap_limit) {
     std::ostringstream os;
     os << "overlap " << forces.worst_overlap << " of its radius exceeds the limit " << w.model.overlap_limit
@@ -286,10 +519,9 @@ void step_world(World& w) {
        << " s; a smaller dt or a stiffer material would keep contacts shallow)";
     stop(w, forces.worst_overlap_id, os.str());
   }
-  kick(w, nullptr, m, /*drift=*/false);
   if (s.vibration.running) s.t_s = s.vibration.t_s;
   if (s.settled || !s.shutter_closed) ++s.step; else ++s.settle_steps;
-  sieve(w);
+  if (forces.sieve_flag) sieve(w);
   if (s.step % 1000 == 0 && s.step > 0) check_energy(w);
 }
 

@@ -3,6 +3,7 @@
 //   State — what the step advances (particles, contact history, vibration, time, tallies),
 //   the work space (thread pool, neighbour list scratch) lives beside them.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -83,7 +84,10 @@ struct Guard {
   long worst_overlap_id = -1;
   long nan_id = -1;
   double max_disp2 = 0;              // largest squared displacement since the list was built
+  bool sieve_flag = false;           // some particle may have passed the mesh or left the domain
 };
+
+inline constexpr int kMaxThreads = 64;  // threads the step uses at most (more are idle)
 
 class World {
  public:
@@ -91,9 +95,15 @@ class World {
   Model model;
   State state;
   std::unique_ptr<ThreadPool> pool;
-  // pair results of the last force pass: (pairs x 8) = force on owner (3), n x F_t (3), dissipated, elastic
-  std::vector<double> pair_out;
-  std::vector<double> elastic;       // (n) elastic energy in the particle's contacts (pairs halved)
+  // results of the pairs that cross blocks (core/sim/step.cpp), (cross pairs x 8): force on the
+  // owner (3), n x F_t (3), half the dissipated and half the elastic energy
+  std::vector<double> cross_out;
+  std::vector<double> elastic;          // (n) elastic energy in the particle's contacts (pairs halved)
+  std::vector<double> dissipated_step;  // (n) scratch: dissipated in the particle's contacts this step
+  std::array<Guard, kMaxThreads> thread_guards{};  // per-thread results of a pass
+  // Run the generic force pass (every scene feature tested at run time) instead of the one
+  // specialised for this scene: the same numbers, for benchmarks of what specialising saves.
+  bool generic_step = false;
 };
 
 // The stages of one step (core/sim/step.cpp), in the paper's order (Fig. 3).

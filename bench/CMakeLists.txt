@@ -1,0 +1,17 @@
+# Benchmarks (issue 7), off by default (SIEVELAB_BUILD_BENCH). Two executables:
+#   sievelab_bench_step  Google Benchmark of the step: particle-steps/s per scene, N, threads
+#   sievelab_step_probe  one timed run in the peers' result-line format (bench/run_bench.sh)
+add_library(sievelab_bench_scene STATIC bench_scene.cpp)
+target_link_libraries(sievelab_bench_scene PUBLIC sievelab_core)
+
+add_executable(sievelab_step_probe step_probe.cpp)
+target_link_libraries(sievelab_step_probe PRIVATE sievelab_bench_scene)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(sievelab_bench_step step_bench.cpp)
+  target_link_libraries(sievelab_bench_step PRIVATE sievelab_bench_scene benchmark::benchmark)
+  target_compile_definitions(sievelab_bench_step PRIVATE SIEVELAB_BENCH_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+else()
+  message(STATUS "sievelab: Google Benchmark not found - no sievelab_bench_step")
+endif()

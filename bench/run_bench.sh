@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The peer benchmark of issue 7 in one command: the same scene in sievelab and, when
+# `liggghts` is installed, in LIGGGHTS 3.8 (bench/peers/run_liggghts.sh), in the same run.
+# LIGGGHTS settles the bed; sievelab starts from LIGGGHTS' settled state (its write_dump), so
+# both vibrate the same bed; without LIGGGHTS sievelab uses its own settled bed (cached).
+# Prints, per code and thread count, the median of --reps runs: wall time of the timed run,
+# particle-steps per second, real-time factor, the ratio sievelab / LIGGGHTS, the bed's mean
+# height and contacts per particle, and sievelab's peak RSS (/usr/bin/time -v).
+#   bench/run_bench.sh                                 # floor, 844 particles, 0.2 s, 3 reps, 1 and 2 threads
+#   bench/run_bench.sh --scene woven --no-peer         # a sieve (sievelab only: LIGGGHTS has the floor here)
+#   bench/run_bench.sh --scale 10 --reps 1 --timed-s 0.05
+# Needs the build with -DSIEVELAB_BUILD_BENCH=ON (--build DIR, default build/).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+build="${here}/../build" reps=3 threads="1 2" scene=floor scale=1 timed_s=0.2 peer=1 work=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build="$2"; shift 2 ;;
+    --reps) reps="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    --scene) scene="$2"; shift 2 ;;
+    --scale) scale="$2"; shift 2 ;;
+    --timed-s) timed_s="$2"; shift 2 ;;
+    --no-peer) peer=0; shift ;;
+    --work) work="$2"; shift 2 ;;
+    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    *) echo "run_bench.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+probe="${build}/bench/sievelab_step_probe"
+[ -x "$probe" ] || { echo "no $probe: configure with -DSIEVELAB_BUILD_BENCH=ON and build sievelab_step_probe" >&2; exit 2; }
+[ -n "$work" ] || work="$(mktemp -d /tmp/sievelab-bench.XXXXXX)"
+mkdir -p "$work"
+results="$work/results.txt"
+: > "$results"
+
+# median (by wall_s) of the result lines on stdin
+median_line() {
+  awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^wall_s=/) { split($i, kv, "="); w[NR] = kv[2] } line[NR] = $0 }
+       END { n = NR; for (i = 1; i <= n; i++) idx[i] = i
+             for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (w[idx[j]] < w[idx[i]]) { t = idx[i]; idx[i] = idx[j]; idx[j] = t }
+             if (n > 0) print line[idx[int((n + 1) / 2)]] " stat=median_of_" n }'
+}
+
+dump_arg=()
+if [ "$peer" = 1 ] && [ "$scene" = floor ] && command -v liggghts >/dev/null; then
+  echo "# LIGGGHTS: ${reps} run(s), scene floor, scale ${scale}" >&2
+  "${here}/peers/run_liggghts.sh" --reps "$reps" --scale "$scale" --timed-s "$timed_s" --work "$work/liggghts" \
+    > "$work/liggghts.txt"
+  grep -v 'stat=' "$work/liggghts.txt" | median_line >> "$results"
+  dump_arg=(--dump "$work/liggghts/settled.1.dump")
+elif [ "$peer" = 1 ] && [ "$scene" = floor ]; then
+  echo "# liggghts not installed (apt-get install liggghts): sievelab only" >&2
+fi
+
+for t in $threads; do
+  : > "$work/sievelab.$t.txt"
+  for rep in $(seq 1 "$reps"); do
+    /usr/bin/time -v -o "$work/time.$t.$rep" "$probe" --mesh "$scene" --scale "$scale" --threads "$t" \
+      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" > "$work/probe.$t.$rep"
+    rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$work/time.$t.$rep")
+    sed "s/\$/ time_v_max_rss_kib=${rss}/" "$work/probe.$t.$rep" >> "$work/sievelab.$t.txt"
+  done
+  median_line < "$work/sievelab.$t.txt" >> "$results"
+done
+
+# the table
+awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores" '
+  function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
+    for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+  { peer[NR] = get($0, "peer"); line[NR] = $0
+    if (peer[NR] == "liggghts" && get($0, "ranks") == 1) ref = get($0, "particle_steps_per_s") }
+  END {
+    printf "machine: %s; load1 at the end %s\n", machine, get(line[NR], "load1")
+    printf "%-9s %-6s %4s %7s %8s %11s %8s %7s %10s %9s %9s %s\n", "code", "scene", "thr", "n", "wall_s",
+           "p-steps/s", "RTF", "ratio", "height_m", "contacts", "RSS_KiB", "stat"
+    for (r = 1; r <= NR; r++) {
+      l = line[r]; th = get(l, "threads"); if (th == "") th = get(l, "ranks")
+      ps = get(l, "particle_steps_per_s"); ratio = (ref > 0 ? sprintf("%.2f", ps / ref) : "-")
+      rss = get(l, "time_v_max_rss_kib"); if (rss == "") rss = "-"
+      printf "%-9s %-6s %4s %7s %8s %11s %8s %7s %10s %9s %9s %s\n", peer[r], get(l, "scene"), th, get(l, "n"),
+             get(l, "wall_s"), ps, get(l, "realtime_factor"), ratio, get(l, "mean_height_m"),
+             get(l, "contacts_per_particle"), rss, get(l, "stat")
+    }
+  }' "$results"
+echo "# result lines: $results" >&2

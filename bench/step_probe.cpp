@@ -1,0 +1,144 @@
+// sievelab_step_probe: the bench scene timed in sievelab, one result line in the peers' format
+// (bench/peers/peer_lib.sh), so bench/run_bench.sh can print both codes side by side.
+//   sievelab_step_probe --mesh floor --scale 1 --threads 1 --timed-s 0.2
+//   sievelab_step_probe --dump settled.1.dump      # start from a peer's settled bed (LIGGGHTS write_dump)
+//   sievelab_step_probe --dump settled.1.dump --scale 100 --write-bed DIR/settled-bed-x100.txt --reps 0
+//                                                   # make it the cached bed of sievelab_bench_step
+// Only the vibrated run is timed (like the peers' "Loop time"); building the bed and settling
+// are not. Under valgrind --tool=callgrind --instr-atstart=no only the timed steps are counted.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "bench/bench_scene.hpp"
+#include "core/sim/world.hpp"
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
+using namespace sievelab;
+
+namespace {
+
+// LIGGGHTS "write_dump ... custom id type radius x y z vx vy vz omegax omegay omegaz".
+bool read_dump(const std::string& path, std::vector<ExplicitParticle>& out) {
+  std::ifstream f(path);
+  std::string line;
+  std::vector<std::string> cols;
+  while (std::getline(f, line)) {
+    if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream is(line.substr(11));
+      for (std::string c; is >> c;) cols.push_back(c);
+      break;
+    }
+  }
+  if (cols.empty()) return false;
+  std::vector<std::pair<long, ExplicitParticle>> rows;
+  while (std::getline(f, line)) {
+    std::istringstream is(line);
+    ExplicitParticle e;
+    long id = 0;
+    double v;
+    for (const std::string& c : cols) {
+      if (!(is >> v)) break;
+      if (c == "id") id = static_cast<long>(v);
+      else if (c == "radius") e.diameter_m = 2 * v;
+      else if (c == "x") e.position_m[0] = v;
+      else if (c == "y") e.position_m[1] = v;
+      else if (c == "z") e.position_m[2] = v;
+      else if (c == "vx") e.velocity_mps[0] = v;
+      else if (c == "vy") e.velocity_mps[1] = v;
+      else if (c == "vz") e.velocity_mps[2] = v;
+      else if (c == "omegax") e.angular_velocity_rps[0] = v;
+      else if (c == "omegay") e.angular_velocity_rps[1] = v;
+      else if (c == "omegaz") e.angular_velocity_rps[2] = v;
+    }
+    if (!line.empty()) rows.emplace_back(id, e);
+  }
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.clear();
+  for (auto& r : rows) out.push_back(r.second);
+  return !out.empty();
+}
+
+double load1() {
+  std::ifstream f("/proc/loadavg");
+  double l = 0;
+  f >> l;
+  return l;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mesh = "floor", dump, cache_dir = ".", write_bed;
+  int scale = 1, threads = 1, reps = 1;
+  double timed_s = 0.2;
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    auto next = [&]() -> std::string {
+      if (a + 1 >= argc) { std::fprintf(stderr, "%s needs a value\n", k.c_str()); std::exit(2); }
+      return argv[++a];
+    };
+    if (k == "--mesh") mesh = next();
+    else if (k == "--scale") scale = std::stoi(next());
+    else if (k == "--threads") threads = std::stoi(next());
+    else if (k == "--timed-s") timed_s = std::stod(next());
+    else if (k == "--reps") reps = std::stoi(next());
+    else if (k == "--dump") dump = next();
+    else if (k == "--cache-dir") cache_dir = next();
+    else if (k == "--write-bed") write_bed = next();
+    else {
+      std::fprintf(stderr,
+                   "usage: %s [--mesh floor|woven|plate|bead|none] [--scale K] [--threads N] [--timed-s T]\n"
+                   "          [--reps R] [--dump LIGGGHTS_DUMP] [--cache-dir DIR] [--write-bed FILE]\n", argv[0]);
+      return k == "-h" || k == "--help" ? 0 : 2;
+    }
+  }
+  MeshKind kind;
+  if (!parse_mesh_kind(mesh, kind)) { std::fprintf(stderr, "unknown mesh kind '%s'\n", mesh.c_str()); return 2; }
+  std::vector<ExplicitParticle> bed;
+  if (!dump.empty()) {
+    if (!read_dump(dump, bed)) { std::fprintf(stderr, "cannot read the dump '%s'\n", dump.c_str()); return 2; }
+  } else {
+    bed = bench::settled_bed(kind, scale, cache_dir, 2);
+  }
+  if (!write_bed.empty()) bench::write_bed(write_bed, bed);
+  Scene scene = bench::bench_scene(kind, scale);
+  scene.particle = bed;
+  for (int rep = 1; rep <= reps; ++rep) {
+    Simulation sim(scene, SimulationOptions{threads, false});
+    const bench::BedStats st = bench::bed_stats(sim);
+    const auto steps = static_cast<std::uint64_t>(timed_s / scene.time.dt_s + 0.5);
+    double particle_steps = 0;
+    CALLGRIND_START_INSTRUMENTATION;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      particle_steps += sim.particle_count();
+      sim.step();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    CALLGRIND_STOP_INSTRUMENTATION;
+    const double wall = std::chrono::duration<double>(t1 - t0).count();
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    std::printf("peer=sievelab scene=%s n=%zu scale=%d threads=%d steps=%llu dt_s=%g wall_s=%.4f "
+                "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f contacts_per_particle=%.3f "
+                "n_end=%d peak_rss_kib=%ld load1=%.2f run=%d\n",
+                mesh.c_str(), bed.size(), scale, sim.threads(), static_cast<unsigned long long>(steps),
+                scene.time.dt_s, wall, particle_steps / wall, steps * scene.time.dt_s / wall, st.mean_height_m,
+                st.contacts_per_particle, sim.particle_count(), ru.ru_maxrss, load1(), rep);
+    std::fflush(stdout);
+  }
+  return 0;
+}
