@@ -2,13 +2,16 @@
 #
 # The simulation side of the window (triple buffer, command queue, simulation loop and thread)
 # is a library without GL so that tests/gui, and a ThreadSanitizer build of them, link it
-# without a display. The window's layout is one too: the screenshot test checks the regions it
-# gives.
+# without a display.
 add_library(sievelab_gui_sim STATIC sim_loop.cpp sim_thread.cpp)
 target_link_libraries(sievelab_gui_sim PUBLIC sievelab_app_lib Threads::Threads)
 
-add_library(sievelab_gui_layout STATIC window_layout.cpp)
-target_include_directories(sievelab_gui_layout PUBLIC ${PROJECT_SOURCE_DIR})
+# The window's layout and its mouse camera (over the renderer's camera presets): no GLFW, no
+# ImGui, so that tests/gui can check them.
+if(TARGET sievelab_render)
+  add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp)
+  target_link_libraries(sievelab_gui_view PUBLIC sievelab_render)
+endif()
 
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
@@ -40,13 +43,12 @@ add_executable(sievelab-gui
   gui_app.cpp
   panels.cpp
   plot_draw.cpp
-  orbit_camera.cpp
   view_framebuffer.cpp
   run_history.cpp
   ${backend_sources})
 target_include_directories(sievelab-gui SYSTEM PRIVATE ${SIEVELAB_IMGUI_INCLUDE_DIR} ${SIEVELAB_IMGUI_INCLUDE_DIR}/backends
                            ${SIEVELAB_CLI11_INCLUDE_DIR})
-target_link_libraries(sievelab-gui PRIVATE sievelab_gui_sim sievelab_gui_layout sievelab_render PkgConfig::GLFW3
+target_link_libraries(sievelab-gui PRIVATE sievelab_gui_sim sievelab_gui_view PkgConfig::GLFW3
                       ${SIEVELAB_IMGUI_LIBRARY} ${SIEVELAB_STB_LIBRARY} ${CMAKE_DL_LIBS})
 
 include(GNUInstallDirs)

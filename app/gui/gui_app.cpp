@@ -342,7 +342,12 @@ int run_gui(const GuiOptions& o) {
     if (since_last > 0) ui_fps = ui_fps == 0 ? 1 / since_last : 0.9 * ui_fps + 0.1 / since_last;
   }
 
-  sim.stop();  // waits for a settle in progress
+  // Simulation::settle cannot be interrupted: hide the window rather than leave it frozen
+  // while the thread finishes one.
+  glfwHideWindow(window);
+  if (sim.latest().status.phase == RunPhase::settling || sim.latest().status.phase == RunPhase::building)
+    std::fprintf(stderr, "sievelab-gui: waiting for the bed to finish settling...\n");
+  sim.stop();
   sim.acquire();
   print_summary(sim.latest(), ui_fps);
   view_fb.reset();  // GL objects go with the context still current

@@ -1,11 +1,11 @@
 # Tests of the window (added by tests/CMakeLists.txt when the target sievelab-gui exists).
-#   gui_tests           the hand-off pieces and the simulation loop (GoogleTest, one test each)
+#   gui_tests           the hand-off pieces, the simulation loop and the mouse camera
 #   gui_handoff_stress  commands hammered while a real Simulation runs on its thread; label
 #                       "tsan": the lead's CI runs it in a -DSIEVELAB_SANITIZE=thread build
 #   gui_window          the real window under Xvfb in scripted mode, its screenshot checked;
 #                       label "gui"
-add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp)
-target_link_libraries(gui_tests PRIVATE sievelab_gui_sim GTest::gtest GTest::gtest_main)
+add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp orbit_camera_test.cpp)
+target_link_libraries(gui_tests PRIVATE sievelab_gui_sim sievelab_gui_view GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(gui_handoff_stress handoff_stress_test.cpp)
@@ -14,7 +14,7 @@ add_test(NAME gui_handoff_stress COMMAND gui_handoff_stress)
 set_tests_properties(gui_handoff_stress PROPERTIES LABELS tsan TIMEOUT 600)
 
 add_executable(gui_window_test window_screenshot_test.cpp)
-target_link_libraries(gui_window_test PRIVATE sievelab_gui_layout sievelab_render GTest::gtest GTest::gtest_main)
+target_link_libraries(gui_window_test PRIVATE sievelab_gui_view GTest::gtest GTest::gtest_main)
 target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
                                                    SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui_window COMMAND gui_window_test)
