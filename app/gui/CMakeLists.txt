@@ -6,11 +6,11 @@
 add_library(sievelab_gui_sim STATIC sim_loop.cpp sim_thread.cpp)
 target_link_libraries(sievelab_gui_sim PUBLIC sievelab_app_lib Threads::Threads)
 
-# The window's layout and its mouse camera (over the renderer's camera presets): no GLFW, no
-# ImGui, so that tests/gui can check them.
+# The window's layout, its mouse camera (over the renderer's camera presets) and its run
+# history (the curves of the plots): no GLFW, no ImGui, so that tests/gui can check them.
 if(TARGET sievelab_render)
-  add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp)
-  target_link_libraries(sievelab_gui_view PUBLIC sievelab_render)
+  add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp run_history.cpp)
+  target_link_libraries(sievelab_gui_view PUBLIC sievelab_gui_sim sievelab_render)
 endif()
 
 find_package(PkgConfig)
@@ -44,7 +44,6 @@ add_executable(sievelab-gui
   panels.cpp
   plot_draw.cpp
   view_framebuffer.cpp
-  run_history.cpp
   ${backend_sources})
 target_include_directories(sievelab-gui SYSTEM PRIVATE ${SIEVELAB_IMGUI_INCLUDE_DIR} ${SIEVELAB_IMGUI_INCLUDE_DIR}/backends
                            ${SIEVELAB_CLI11_INCLUDE_DIR})

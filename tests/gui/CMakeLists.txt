@@ -4,7 +4,8 @@
 #                       "tsan": the lead's CI runs it in a -DSIEVELAB_SANITIZE=thread build
 #   gui_window          the real window under Xvfb in scripted mode, its screenshot checked;
 #                       label "gui"
-add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp orbit_camera_test.cpp)
+add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp orbit_camera_test.cpp
+                         run_history_test.cpp)
 target_link_libraries(gui_tests PRIVATE sievelab_gui_sim sievelab_gui_view GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
