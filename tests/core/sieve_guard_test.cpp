@@ -1,0 +1,61 @@
+// The energy ledger and its guard in the simplest sieve-like scenes: one sphere bouncing on a
+// floor or on a vibrating woven mesh. Two of these FAIL at present (reported to the lead):
+//
+// 1. check_energy (core/sim/energy.cpp, "const double scale = l.work_in_j + ...") counts the
+//    mesh's work on the particles, work_in, with its sign in the energy "that flowed". A sphere
+//    that lands while the mesh moves down gives energy to the mesh (work_in < 0); once that
+//    exceeds the bed's other energies (here at t = 0.02 s: work_in = -1.1e-4 J against a bed
+//    scale of 8e-5 J) the scale is negative and any positive residual, however small (2.9e-7 J,
+//    0.2 % of the energy that moved), stops the run: "energy grew with no source". |work_in|
+//    belongs there (with it this run completes).
+// 2. With friction the ledger does not close as dt -> 0: an oblique bounce on a still floor
+//    (mu = 0.5, e = 0.9) leaves a residual of +5.7 %, +3.5 %, +3.0 % of the dissipated energy
+//    at dt = 1e-5, 2.5e-6, 6.25e-7 s, while the same bounce without friction closes to 0.16 %,
+//    0.04 %, 0.01 % (first order in dt). Likely cause: the Mindlin spring's stiffness
+//    k_t = 8 G* sqrt(R delta) changes with the overlap while the history xi is kept, so the
+//    stored 1/2 k_t |xi|^2 changes by 1/2 (k_t,new - k_t,old) |xi|^2 per step with no work
+//    booked for it (contact_law.hpp books spring_gain at the new k_t only); over a damped
+//    impact loading and unloading do not cancel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sieve_scenes.hpp"
+
+namespace sievelab {
+namespace {
+
+TEST(SieveGuard, SphereLandingOnAVibratingWovenMeshIsNotStopped) {
+  Scene s = test::still_mesh(MeshKind::woven);
+  s.vibration.frequency_hz = 28;  // the paper's default vibration (Table 1, Fig. 10)
+  s.vibration.amplitude_m = 1.5e-3;
+  const MeshGeometry g = test::geometry_of(s);
+  const double d = 10.5e-3;
+  // over x-wire 0 (y = P/2), 5 mm above the mesh top, falling at 0.3 m/s
+  s.particle.push_back(test::ball(1e-3, 0.5 * g.pitch_m, g.top_z_m + 0.5 * d + 5e-3, 0, 0, -0.3, d));
+  Simulation sim(s, SimulationOptions{1, false});
+  EXPECT_NO_THROW(sim.run_until(0.5));
+}
+
+// A 10.5 mm sphere dropped from 5 mm at 0.3 m/s down (and vx across), on the still floor, for
+// 0.5 s at dt = 2.5e-6 s: several bounces, then rolling. The residual (now - initial) - work
+// + dissipated must be below 0.5 % of the dissipated energy: the frictionless bounce closes to
+// 0.04 % at this dt, and friction adds no error of its own to an exact bookkeeping.
+double ledger_error(double friction, double vx_mps) {
+  Scene s = test::still_mesh(MeshKind::floor);
+  s.contact.friction_wall = friction;
+  s.time.dt_s = 2.5e-6;
+  s.particle.push_back(test::ball(0, 0, 5.25e-3 + 5e-3, vx_mps, 0, -0.3, 10.5e-3));
+  Simulation sim(s, SimulationOptions{1, false});
+  sim.run_until(0.5);
+  const EnergyLedger l = sim.energy();
+  EXPECT_GT(l.dissipated_j, 1e-4) << "the bounces should dissipate most of the 1.5e-4 J";
+  return l.residual_j() / l.dissipated_j;
+}
+
+TEST(SieveGuard, FrictionlessBounceLedgerCloses) { EXPECT_LT(std::abs(ledger_error(0.0, 0.0)), 0.005); }
+
+TEST(SieveGuard, ObliqueBounceWithFrictionLedgerCloses) { EXPECT_LT(std::abs(ledger_error(0.5, 0.3)), 0.005); }
+
+}  // namespace
+}  // namespace sievelab
