@@ -21,9 +21,12 @@ ThreadPool::ThreadPool(int threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  stop_.store(true, std::memory_order_release);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
-  generation_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_.store(true, std::memory_order_seq_cst);
+    generation_.fetch_add(1, std::memory_order_seq_cst);
+  }
+  wake_.notify_all();
   for (auto& w : workers_) w.join();
 }
 
@@ -31,8 +34,13 @@ void ThreadPool::dispatch(Trampoline fn, void* ctx) {
   fn_ = fn;
   ctx_ = ctx;
   pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
-  generation_.notify_all();
+  generation_.fetch_add(1, std::memory_order_seq_cst);
+  // A worker counts itself a sleeper before its last look at generation_ (both seq_cst): either
+  // it sees the new job, or we see it and wake it under the mutex.
+  if (sleepers_.load(std::memory_order_seq_cst) > 0) {
+    { std::lock_guard<std::mutex> lock(mutex_); }
+    wake_.notify_all();
+  }
   fn(ctx, 0, size());
   int spins = 0;
   while (pending_.load(std::memory_order_acquire) != 0) {
@@ -49,7 +57,15 @@ void ThreadPool::worker_loop(int index) {
     int spins = 0;
     unsigned now;
     while ((now = generation_.load(std::memory_order_acquire)) == seen) {
-      if (++spins < kSpins) cpu_relax(); else generation_.wait(seen, std::memory_order_acquire);
+      if (++spins < kSpins) {
+        cpu_relax();
+        continue;
+      }
+      std::unique_lock<std::mutex> lock(mutex_);
+      sleepers_.fetch_add(1, std::memory_order_seq_cst);
+      wake_.wait(lock, [&] { return generation_.load(std::memory_order_seq_cst) != seen; });
+      sleepers_.fetch_sub(1, std::memory_order_seq_cst);
+      spins = 0;
     }
     seen = now;
     if (stop_.load(std::memory_order_acquire)) return;

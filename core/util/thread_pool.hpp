@@ -1,11 +1,14 @@
 // A fork-join pool for the step's parallel passes. Work is split into fixed contiguous parts,
 // one per thread; every body writes only its own items, so results do not depend on the
 // number of threads. The body is called through a plain function pointer and a context
-// pointer (no std::function, nothing allocated per call). Workers spin briefly and then sleep
-// on an atomic (a pass lasts microseconds; a condition-variable wake-up would cost as much).
+// pointer (no std::function, nothing allocated per call). Workers spin briefly (a pass lasts
+// microseconds; a wake-up would cost as much) and then sleep on a condition variable; a job
+// wakes sleepers under the mutex, so no wake-up is lost however the threads are scheduled.
 #pragma once
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
+#include <mutex>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -61,6 +64,9 @@ class ThreadPool {
   std::atomic<unsigned> generation_{0};
   alignas(64) std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
+  std::atomic<int> sleepers_{0};  // workers in (or entering) the condition-variable wait
+  std::mutex mutex_;
+  std::condition_variable wake_;
 };
 
 }  // namespace sievelab
