@@ -58,7 +58,8 @@ void check_energy(const World& w) {
   const Particles& p = w.state.particles;
   double bed_scale = 0;  // potential of each particle one radius up: the smallest energy that matters
   for (std::size_t i = 0; i < p.size(); ++i) bed_scale += p.mass[i] * std::abs(w.model.g_mps2) * p.radius[i];
-  const double scale = l.work_in_j + l.dissipated_j + l.kinetic_j + l.elastic_j + bed_scale + 1e-12;
+  // the mesh can take energy out too (work_in < 0): what flowed is its magnitude
+  const double scale = std::abs(l.work_in_j) + l.dissipated_j + l.kinetic_j + l.elastic_j + bed_scale + 1e-12;
   const double residual = l.residual_j();
   if (!(residual <= kEnergyGrowthLimit * scale)) {
     std::ostringstream os;
