@@ -6,6 +6,8 @@
 #if defined(SIEVELAB_HAVE_RENDER)
 #include "core/sim/simulation.hpp"
 #include "render/frame_writer.hpp"
+#include "render/plot_presets.hpp"
+#include "render/plot_renderer.hpp"
 #endif
 
 namespace sievelab {
@@ -75,6 +77,22 @@ std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double d
   (void)default_every_s;
   (void)out_dir;
   return nullptr;  // not reached: check_frame_options refused
+#endif
+}
+
+bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error) {
+#if defined(SIEVELAB_HAVE_RENDER)
+  const std::vector<RunCurve> runs{RunCurve{legend, sim.snapshot().curve, false}};
+  const std::filesystem::path d(dir);
+  return write_plot_png(residue_time_plot(runs), 900, 560, (d / "residue.png").string(), error) &&
+         write_plot_png(blocking_time_plot(runs), 900, 560, (d / "blocking.png").string(), error) &&
+         write_plot_png(relative_velocity_plot(runs), 900, 560, (d / "rel_velocity.png").string(), error);
+#else
+  (void)sim;
+  (void)dir;
+  (void)legend;
+  if (error) *error = "this build has no renderer";
+  return false;
 #endif
 }
 

@@ -40,6 +40,10 @@ class FrameSink {
 
 // nullptr when no picture output was asked for. Throws UsageError for bad flags, for a
 // renderer that cannot start, or when this build has no renderer.
+// The run's plots (residue.png, blocking.png, rel_velocity.png in dir) from the simulation's
+// curve, when the build has the renderer; returns false (and says why in error) otherwise.
+bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error);
+
 std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
                                            const std::string& out_dir);
 

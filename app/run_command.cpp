@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string>& run_output_files() {
   static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "apertures.csv", "particles.csv",
-                                              "summary.json"};
+                                              "summary.json", "residue.png", "blocking.png", "rel_velocity.png"};
   return files;
 }
 
@@ -257,6 +257,15 @@ int run_command(const RunOptions& options) {
       summary.frames_written = frames->frames_written();
     }
     summary.energy = sim->energy();
+    {
+      char legend[160];
+      std::snprintf(legend, sizeof legend, "%s, F = %g Hz, A = %g mm, seed %llu", loaded.scene.name.c_str(),
+                    loaded.scene.vibration.frequency_hz, 1e3 * loaded.scene.vibration.amplitude_m,
+                    static_cast<unsigned long long>(loaded.scene.particles.seed));
+      std::string plot_error;
+      if (!write_run_plots(*sim, dir.string(), legend, &plot_error) && !plot_error.empty())
+        progress.message("sievelab run: no plots: " + plot_error);
+    }
     if (!complete) {
       summary.partial = true;
       summary.stopped = "interrupted";
