@@ -48,10 +48,11 @@ if(SIEVELAB_BUILD_APP)
   target_link_libraries(sievelab PRIVATE sievelab_app_lib)
 
   include(GNUInstallDirs)
-  install(TARGETS sievelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # component "cli": `cmake --install BUILD --component cli` installs the command line alone
+  install(TARGETS sievelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
   # presets.cpp looks for <exe>/../share/sievelab/scenes
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sievelab/scenes
-          FILES_MATCHING PATTERN "*.toml")
+          COMPONENT cli FILES_MATCHING PATTERN "*.toml")
 endif()
 
 # The scene parser's fuzz target (tests/app/CMakeLists.txt runs it for a bounded time).

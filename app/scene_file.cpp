@@ -1,5 +1,6 @@
 // Scene reader: walks the TOML tree against the schema of app/scene_keys.hpp, collects every
 // problem with where it was written, then reports the first (in file order) as one error.
+// toml++ sees the text through app/toml_guard.hpp; what it gives back is restored.
 #include "app/scene_file.hpp"
 
 #include <algorithm>
@@ -123,15 +124,17 @@ class SceneReader {
       return;
     }
     // The value is TOML ("1e-5", "true", "\"woven\""); a bare word that is not TOML is a string.
-    toml::table parsed;
-    const std::string assignment = "v = " + value;
-    if (!find_unsafe_toml_text(assignment)) {
-      try {
-        parsed = toml::parse(assignment, at.file);
-      } catch (const toml::parse_error&) {
-      }
+    std::string assignment;
+    if (const auto problem = protect_toml_text("v = " + value, assignment)) {
+      fail(at, path, path + ": " + problem->what);
+      return;
     }
-    const toml::value<std::string> word(value);
+    toml::table parsed;
+    try {
+      parsed = toml::parse(assignment, at.file);
+    } catch (const toml::parse_error&) {
+    }
+    const toml::value<std::string> word(assignment.substr(4));  // protected like the rest
     const toml::node* node = parsed.size() == 1 && parsed.get("v") ? parsed.get("v") : &word;
     if (key) read_key(*key, *node, at);
     else read_name(*node, at);
@@ -164,7 +167,7 @@ class SceneReader {
       const Problem& first = problems_.front();
       std::string message = first.origin.describe() + ": " + first.text;
       if (problems_.size() > 1) message += " [and " + std::to_string(problems_.size() - 1) + " more problem(s)]";
-      throw SceneFileError(message, first.key, first.origin);
+      throw SceneFileError(restore_toml_text(message), restore_toml_text(first.key), first.origin);
     }
     return std::move(out_);
   }
@@ -176,7 +179,7 @@ class SceneReader {
 
   void read_name(const toml::node& node, const SceneOrigin& at) {
     if (const auto* s = node.as_string()) {
-      out_.scene.name = s->get();
+      out_.scene.name = restore_toml_text(s->get());
       out_.origins["name"] = at;
     } else {
       fail(at, "name", "name: wrong type, got " + type_name(node) + " " + value_text(node) + " (allowed: a string)");
@@ -345,20 +348,21 @@ LoadedScene load(const toml::table& root, const std::string& source, const std::
 
 [[noreturn]] void syntax_error(const toml::parse_error& e, const std::string& source) {
   const SceneOrigin at = origin_of(e.source(), source);
-  throw SceneFileError(at.describe() + ": TOML syntax error: " + std::string(e.description()), "", at);
+  throw SceneFileError(at.describe() + ": TOML syntax error: " + restore_toml_text(e.description()), "", at);
 }
 
 }  // namespace
 
 LoadedScene load_scene_text(std::string_view toml_text, const std::string& source_name,
                             const std::vector<std::string>& overrides) {
-  if (const auto problem = find_unsafe_toml_text(toml_text)) {
+  std::string protected_text;
+  if (const auto problem = protect_toml_text(toml_text, protected_text)) {
     const SceneOrigin at{source_name, problem->line};
     throw SceneFileError(at.describe() + ": " + problem->what, "", at);
   }
   toml::table root;
   try {
-    root = toml::parse(toml_text, source_name);
+    root = toml::parse(protected_text, source_name);
   } catch (const toml::parse_error& e) {
     syntax_error(e, source_name);
   }

@@ -24,6 +24,7 @@ ordered_json sample_json(const Sample& s) {
 ordered_json time_step_json(const TimeStepReport& t) {
   return {{"rayleigh_s", t.rayleigh_s},
           {"hertz_contact_s", t.hertz_contact_s},
+          {"dashpot_s", t.dashpot_s},  // inf (no damping) is written as null
           {"impact_speed_mps", t.impact_speed_mps},
           {"critical_s", t.critical_s},
           {"dt_s", t.dt_s},

@@ -6,14 +6,25 @@ namespace sievelab {
 
 namespace {
 
-// Length of the UTF-8 sequence at text[i], or 0 when it is malformed (RFC 3629: no overlong
-// forms, no surrogates, nothing above U+10FFFF).
-std::size_t utf8_length(std::string_view text, std::size_t i) {
+constexpr std::uint32_t kShift = 0xF0000;  // U+F0000: Supplementary Private Use Area-A
+
+// The code points for which toml++ 3.3's is_non_ascii_horizontal_whitespace() falls into
+// its unreachable default: in [U+00A0, U+FEFF], child (c - 0xA0) / 0x3FA with a clear bit in
+// 0x7FFFFFFFFFFFF75E that is not case 5 or 7 - children 0, 11 and 63 - less the three code
+// points it tests by name.
+bool reaches_unreachable(std::uint32_t c) {
+  if (c < 0xA0 || c > 0xFEFF || c == 0xA0 || c == 0x3000 || c == 0xFEFF) return false;
+  const std::uint32_t child = (c - 0xA0) / 0x3FA;
+  return child == 0 || child == 11 || child == 63;
+}
+
+// Decodes the UTF-8 sequence at text[i]: its length (0 when malformed, RFC 3629: no overlong
+// forms, no surrogates, nothing above U+10FFFF) and its code point.
+std::size_t decode(std::string_view text, std::size_t i, std::uint32_t& code) {
   const auto byte = [&](std::size_t k) { return static_cast<std::uint8_t>(text[k]); };
   const std::uint8_t b0 = byte(i);
   std::size_t n = 0;
-  std::uint32_t code = 0;
-  if (b0 < 0x80) return 1;
+  if (b0 < 0x80) return code = b0, 1;
   if (b0 >= 0xC2 && b0 <= 0xDF) n = 2, code = b0 & 0x1F;
   else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, code = b0 & 0x0F;
   else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, code = b0 & 0x07;
@@ -28,80 +39,59 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   return n;
 }
 
-enum class Lex { plain, comment, basic, literal, ml_basic, ml_literal };
+void encode(std::uint32_t c, std::string& out) {
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+}
 
 }  // namespace
 
-std::optional<TextProblem> find_unsafe_toml_text(std::string_view text) {
-  Lex state = Lex::plain;
+std::optional<TextProblem> protect_toml_text(std::string_view text, std::string& out) {
+  out.clear();
+  out.reserve(text.size());
   int line = 1;
-  bool after_line_ending_backslash = false;  // ml_basic: "\" then a newline, white space skipped
-  const auto starts = [&](std::size_t i, std::string_view s) { return text.substr(i, s.size()) == s; };
   for (std::size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    const std::size_t n = utf8_length(text, i);
+    std::uint32_t c = 0;
+    const std::size_t n = decode(text, i, c);
     if (n == 0) return TextProblem{line, "the text is not valid UTF-8"};
-    if (n > 1) {
-      if (state == Lex::plain)
-        return TextProblem{line, "a non-ASCII character outside a string or comment (TOML allows them only there)"};
-      if (state == Lex::ml_basic && after_line_ending_backslash)
-        return TextProblem{line, "a non-ASCII character right after a line-ending backslash (not supported)"};
-      i += n;
-      continue;
-    }
+    if (c >= kShift && c <= kShift + 0xFFFF)
+      return TextProblem{line, "private-use characters U+F0000-U+FFFFF are not supported in scene files"};
     if (c == '\n') ++line;
-    switch (state) {
-      case Lex::plain:
-        if (c == '#') state = Lex::comment;
-        else if (starts(i, "\"\"\"")) state = Lex::ml_basic, i += 2;
-        else if (starts(i, "'''")) state = Lex::ml_literal, i += 2;
-        else if (c == '"') state = Lex::basic;
-        else if (c == '\'') state = Lex::literal;
-        break;
-      case Lex::comment:
-        if (c == '\n') state = Lex::plain;
-        break;
-      case Lex::basic:
-        if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {  // an escape: skip what it escapes
-          const std::size_t escaped = utf8_length(text, i + 1);
-          if (escaped == 0) return TextProblem{line, "the text is not valid UTF-8"};
-          i += escaped;
-        } else if (c == '"' || c == '\n') {
-          state = Lex::plain;  // a newline ends it too (an error toml++ reports)
-        }
-        break;
-      case Lex::literal:
-        if (c == '\'' || c == '\n') state = Lex::plain;
-        break;
-      case Lex::ml_basic:
-        if (after_line_ending_backslash && c != ' ' && c != '\t' && c != '\r' && c != '\n')
-          after_line_ending_backslash = false;
-        if (c == '\\') {
-          std::size_t k = i + 1;
-          while (k < text.size() && (text[k] == ' ' || text[k] == '\t' || text[k] == '\r')) ++k;
-          if (k < text.size() && text[k] == '\n') after_line_ending_backslash = true;
-          else if (k == i + 1 && k < text.size()) {  // an escape such as \" or \\ .
-            const std::size_t escaped = utf8_length(text, k);
-            if (escaped == 0) return TextProblem{line, "the text is not valid UTF-8"};
-            i += escaped;
-          }
-        } else if (starts(i, "\"\"\"")) {
-          state = Lex::plain;
-          i += 2;
-          while (i + 1 < text.size() && text[i + 1] == '"') ++i;  // up to two quotes may end the content
-        }
-        break;
-      case Lex::ml_literal:
-        if (starts(i, "'''")) {
-          state = Lex::plain;
-          i += 2;
-          while (i + 1 < text.size() && text[i + 1] == '\'') ++i;
-        }
-        break;
-    }
-    ++i;
+    if (reaches_unreachable(c)) encode(kShift + c, out);
+    else out.append(text.substr(i, n));
+    i += n;
   }
   return std::nullopt;
+}
+
+std::string restore_toml_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    std::uint32_t c = 0;
+    const std::size_t n = decode(text, i, c);
+    if (n == 0) {  // not ours to judge: pass the byte through
+      out += text[i++];
+      continue;
+    }
+    if (c >= kShift && c <= kShift + 0xFFFF && reaches_unreachable(c - kShift)) encode(c - kShift, out);
+    else out.append(text.substr(i, n));
+    i += n;
+  }
+  return out;
 }
 
 }  // namespace sievelab

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# cli_test.sh CASE SIEVELAB SCENES_DIR WORK_DIR render|norender
+# cli_test.sh CASE SIEVELAB SCENES_DIR WORK_DIR render|norender BUILD_DIR
 # One case of the command line's contract (DESIGN.md): exit 0 ok, 2 bad input, 3 stability
 # stop; outputs written as the run goes; a non-empty --out never overwritten without --force.
 set -u
-case_name=$1 bin=$2 scenes=$3 work=$4 render=$5
+case_name=$1 bin=$2 scenes=$3 work=$4 render=$5 build=${6:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 export SIEVELAB_SCENES_DIR=$scenes  # so the test scenes are presets by name too
@@ -123,6 +123,15 @@ frames_flags)
   fi
   expect 2 "$bin" run "$scenes/drop.toml" --out o2 --frames f --view sideways; mentions err.txt "--view"
   expect 2 "$bin" run "$scenes/drop.toml" --out o --frames f --size 12x; mentions err.txt "--size"
+  ;;
+installed_layout)
+  # an installed sievelab finds presets in <prefix>/share/sievelab/scenes
+  cmake --install "$build" --prefix "$work/prefix" --component cli >install.txt 2>&1 || fail "cmake --install: $(tail -3 install.txt)"
+  [ -f prefix/share/sievelab/scenes/default.toml ] || fail "default.toml not installed"
+  cp "$scenes/drop.toml" prefix/share/sievelab/scenes/only_installed.toml
+  unset SIEVELAB_SCENES_DIR
+  expect 0 prefix/bin/sievelab check only_installed
+  expect 0 prefix/bin/sievelab presets; mentions out.txt "only_installed"
   ;;
 *) echo "unknown case $case_name"; exit 1 ;;
 esac

@@ -94,7 +94,14 @@ TEST(Summary, HasEveryFieldAndDerivedRates) {
   s.steps = 200000;
   s.step_wall_time_s = 100;
   s.sim_time_s = 2.0;
-  s.time_step = TimeStepReport{1.18e-4, 2.5e-4, 0.1, 2.3e-5, 1e-5, false};
+  TimeStepReport ts;
+  ts.rayleigh_s = 1.18e-4;
+  ts.hertz_contact_s = 2.5e-4;
+  ts.dashpot_s = INFINITY;
+  ts.impact_speed_mps = 0.1;
+  ts.critical_s = 2.3e-5;
+  ts.dt_s = 1e-5;
+  s.time_step = ts;
   s.energy = EnergyLedger{1, 2, 3, 4, 5, 6};
   s.final_sample = Sample{};
   s.final_sample->residue = 0.4;
@@ -105,8 +112,9 @@ TEST(Summary, HasEveryFieldAndDerivedRates) {
   EXPECT_DOUBLE_EQ(j["real_time_factor"].get<double>(), 0.02);
   EXPECT_EQ(j["final_residue"], 0.4);
   EXPECT_EQ(j["dt_s"], 1e-5);
-  for (const char* k : {"rayleigh_s", "hertz_contact_s", "impact_speed_mps", "critical_s", "dt_s", "dt_auto"})
+  for (const char* k : {"rayleigh_s", "hertz_contact_s", "dashpot_s", "impact_speed_mps", "critical_s", "dt_s", "dt_auto"})
     EXPECT_TRUE(j["critical_time_step"].contains(k)) << k;
+  EXPECT_TRUE(j["critical_time_step"]["dashpot_s"].is_null());  // no damping: infinite, and JSON has no inf
   EXPECT_EQ(j["critical_time_step"]["critical_s"], 2.3e-5);
   // residual = (1 + 2 + 3 - 6) - 4 + 5
   EXPECT_DOUBLE_EQ(j["energy"]["residual_j"].get<double>(), 1.0);
