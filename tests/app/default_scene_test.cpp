@@ -96,3 +96,19 @@ TEST(Presets, ListHasDefaultWithItsDescription) {
 
 }  // namespace
 }  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+TEST(Presets, EveryPresetInTheSourceTreeIsAValidScene) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(SIEVELAB_SOURCE_DIR) / "assets" / "scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++count;
+    EXPECT_NO_THROW(load_scene_file(entry.path())) << entry.path();
+  }
+  EXPECT_GE(count, 1);
+}
+
+}  // namespace
+}  // namespace sievelab
