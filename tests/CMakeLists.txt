@@ -28,3 +28,6 @@ endif()
 if(TARGET sievelab-gui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stability/CMakeLists.txt)
+  add_subdirectory(stability)  # ctest label "stability"
+endif()

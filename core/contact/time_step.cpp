@@ -29,10 +29,18 @@ double hertz_peak_force_n(double m_eff_kg, double r_eff_m, double e_star_pa, dou
   return k * d * std::sqrt(d);
 }
 
+double dashpot_time_step_s(double alpha, double m_eff_kg, double r_eff_m, double e_star_pa, double impact_speed_mps) {
+  if (!(alpha > 0)) return INFINITY;
+  const double k = (4.0 / 3.0) * e_star_pa * std::sqrt(r_eff_m);
+  const double d = hertz_peak_overlap_m(m_eff_kg, r_eff_m, e_star_pa, impact_speed_mps);
+  const double rate = alpha * std::sqrt(k / m_eff_kg) * std::sqrt(std::sqrt(d));  // c / m*, 1/s
+  return kDashpotFraction / rate;
+}
+
 double auto_time_step_s(double critical_s) {
   const double target = 0.5 * critical_s;
   const double decade = std::pow(10.0, std::floor(std::log10(target)));
-  for (double m : {5.0, 2.0, 1.0})
+  for (double m : {8.0, 6.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.2, 1.0})
     if (m * decade <= target) return m * decade;
   return decade;
 }

@@ -58,7 +58,9 @@ void check_energy(const World& w) {
   const Particles& p = w.state.particles;
   double bed_scale = 0;  // potential of each particle one radius up: the smallest energy that matters
   for (std::size_t i = 0; i < p.size(); ++i) bed_scale += p.mass[i] * std::abs(w.model.g_mps2) * p.radius[i];
-  const double scale = l.work_in_j + l.dissipated_j + l.kinetic_j + l.elastic_j + bed_scale + 1e-12;
+  // |work in|: a particle landing on a mesh that moves down gives energy to the mesh (work in < 0),
+  // which flowed as much as energy given to it
+  const double scale = std::abs(l.work_in_j) + l.dissipated_j + l.kinetic_j + l.elastic_j + bed_scale + 1e-12;
   const double residual = l.residual_j();
   if (!(residual <= kEnergyGrowthLimit * scale)) {
     std::ostringstream os;
@@ -73,7 +75,7 @@ void check_energy(const World& w) {
 EnergyBalance energy_balance(const EnergyLedger& l) {
   EnergyBalance b;
   b.residual_j = l.residual_j();
-  b.reference_j = std::max(l.work_in_j, l.dissipated_j + l.kinetic_j + l.elastic_j);
+  b.reference_j = std::max(std::abs(l.work_in_j), l.dissipated_j + l.kinetic_j + l.elastic_j);
   if (!std::isfinite(b.residual_j)) b.relative = NAN;
   else b.relative = b.reference_j > 0 ? b.residual_j / b.reference_j : 0.0;
   // NaN (a blown-up run) warns too

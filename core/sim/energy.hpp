@@ -52,6 +52,6 @@ struct EnergyBalance {
   bool warning = false;      // |relative| > kEnergyWarningFraction
   std::string message;       // one line for the end of a run; names the threshold when it warns
 };
-EnergyBalance energy_balance(const EnergyLedger& ledger);
+EnergyBalance energy_balance(const EnergyLedger& ledger);  // reference uses |work in|
 
 }  // namespace sievelab

@@ -16,8 +16,9 @@ namespace sievelab {
 struct TimeStepReport {
   double rayleigh_s = 0;         // Rayleigh wave step of the smallest particle
   double hertz_contact_s = 0;    // shortest Hertz contact duration at the impact speed
+  double dashpot_s = 0;          // shortest dashpot step kDashpotFraction m*/c at that impact (inf: no damping)
   double impact_speed_mps = 0;   // the scene's largest expected impact speed
-  double critical_s = 0;         // the largest dt we call safe: min(f_R * rayleigh, hertz / n_c)
+  double critical_s = 0;         // the largest dt we call safe: min(f_R * rayleigh, hertz / n_c, dashpot)
   double dt_s = 0;               // the dt the run uses
   bool dt_auto = false;
 };

@@ -8,6 +8,7 @@
 #include "core/sim/bed.hpp"
 #include "core/sim/diagnostics.hpp"
 #include "core/sim/energy.hpp"
+#include "core/sim/preflight.hpp"
 #include "core/sim/world.hpp"
 
 namespace sievelab {
@@ -54,7 +55,9 @@ TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_
   const double t_pair = hertz_contact_duration_s(0.5 * mass, 0.5 * r_min, m.particle_law.e_star_pa, ts.impact_speed_mps);
   const double t_wall = hertz_contact_duration_s(mass, wall_r_eff, m.wall_law.e_star_pa, ts.impact_speed_mps);
   ts.hertz_contact_s = std::min(t_pair, t_wall);
-  ts.critical_s = std::min(kRayleighFraction * ts.rayleigh_s, ts.hertz_contact_s / kStepsPerContact);
+  ts.dashpot_s = std::min(dashpot_time_step_s(m.particle_law.alpha, 0.5 * mass, 0.5 * r_min, m.particle_law.e_star_pa, ts.impact_speed_mps),
+                          dashpot_time_step_s(m.wall_law.alpha, mass, wall_r_eff, m.wall_law.e_star_pa, ts.impact_speed_mps));
+  ts.critical_s = std::min({kRayleighFraction * ts.rayleigh_s, ts.hertz_contact_s / kStepsPerContact, ts.dashpot_s});
   ts.dt_auto = sc.time.dt_auto;
   ts.dt_s = sc.time.dt_auto ? auto_time_step_s(ts.critical_s) : sc.time.dt_s;
   return ts;
@@ -149,11 +152,16 @@ World::World(const Scene& scene, const SimulationOptions& options) {
     os << "time.dt_s = " << m.dt_s << " s is above the critical time step " << m.time_step.critical_s
        << " s (the smaller of " << kRayleighFraction << " x the Rayleigh step " << m.time_step.rayleigh_s
        << " s and the Hertz contact duration " << m.time_step.hertz_contact_s << " s / " << kStepsPerContact
-       << " at the impact speed " << m.time_step.impact_speed_mps << " m/s); a safe choice is time.dt_s = "
+       << " at the impact speed " << m.time_step.impact_speed_mps << " m/s";
+    if (m.time_step.dashpot_s == m.time_step.critical_s)
+      os << ", and the dashpot step " << m.time_step.dashpot_s << " s that resolves the damping of restitution "
+         << std::min(scene.contact.restitution_particle, scene.contact.restitution_wall);
+    os << "); a safe choice is time.dt_s = "
        << auto_time_step_s(m.time_step.critical_s) << " (or \"auto\")";
     if (!options.allow_unstable) throw StabilityError(os.str() + ", or pass --allow-unstable", 0, -1);
     state.warnings.push_back("running with an unstable time step: " + os.str());
   }
+  preflight(*this, options);  // refusals that name a cause and a setting that works
 
   pool = std::make_unique<ThreadPool>(options.threads);
   m.threads = pool->size();

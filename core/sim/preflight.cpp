@@ -1,0 +1,269 @@
+#include "core/sim/preflight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/contact/time_step.hpp"
+#include "core/sim/world.hpp"
+
+namespace sievelab {
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(3);
+  os << x;
+  return os.str();
+}
+std::string mm(double x_m) { return num(1e3 * x_m) + " mm"; }
+std::string percent(double f) { return num(100 * f) + "%"; }
+
+// A "nice" value (1, 2 or 5 x 10^k) at or above x.
+double nice_above(double x) {
+  const double decade = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * decade >= x * (1 - 1e-12)) return m * decade;
+  return 10 * decade;
+}
+
+double hertz_k(double e_star_pa, double r_eff_m) { return (4.0 / 3.0) * e_star_pa * std::sqrt(r_eff_m); }
+
+// One overlap found in the initial state.
+struct Overlap {
+  double ratio = 0;        // overlap / the radius the guard divides by
+  double release_mps = 0;  // relative speed once its elastic energy is released
+  std::size_t i = 0;       // particle index (= [[particle]] index: nothing is reordered yet)
+  long j = -1;             // the other particle, or -1 for a wall
+  std::string what;        // the wall's name, or the fix for a pair
+};
+
+double release_speed(double e_star_pa, double r_eff_m, double m_eff_kg, double overlap_m) {
+  const double elastic_j = 0.4 * hertz_k(e_star_pa, r_eff_m) * std::pow(overlap_m, 2.5);
+  return std::sqrt(2 * elastic_j / m_eff_kg);
+}
+
+// Pairs by a sweep along x; explicit beds are small, and this stays O(n log n + contacts).
+void pair_overlaps(const World& w, std::vector<Overlap>& out) {
+  const Particles& p = w.state.particles;
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.x[a] < p.x[b]; });
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const std::size_t i = order[a];
+    for (std::size_t b = a + 1; b < order.size() && p.x[order[b]] - p.x[i] < p.radius[i] + r_max; ++b) {
+      const std::size_t j = order[b];
+      const double rsum = p.radius[i] + p.radius[j];
+      const Vec3 d(p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]);
+      const double dist = d.norm();
+      if (dist >= rsum) continue;
+      Overlap o;
+      o.i = std::min(i, j);
+      o.j = static_cast<long>(std::max(i, j));
+      o.ratio = (rsum - dist) / std::min(p.radius[i], p.radius[j]);
+      const double r_eff = p.radius[i] * p.radius[j] / rsum;
+      const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      o.release_mps = release_speed(w.model.particle_law.e_star_pa, r_eff, m_eff, rsum - dist);
+      o.what = "place their centres at least " + mm(rsum) + " apart (they are " + mm(dist) + " apart)";
+      out.push_back(o);
+    }
+  }
+}
+
+void wall_overlaps(const World& w, std::vector<Overlap>& out) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    const Vec3 c(p.x[i], p.y[i], p.z[i]);
+    auto add = [&](double overlap, double r_eff, const std::string& wall) {
+      if (!(overlap > 0)) return;
+      Overlap o;
+      o.i = i;
+      o.ratio = overlap / r;
+      o.release_mps = release_speed(m.wall_law.e_star_pa, r_eff, p.mass[i], overlap);
+      o.what = wall + "; move it " + mm(overlap) + " away from it";
+      out.push_back(o);
+    };
+    if (m.column) {
+      const double rho = std::hypot(c.x(), c.y());
+      if (rho > m.column_radius_m) {
+        Overlap o;
+        o.i = i;
+        o.ratio = 1e300;
+        o.what = "its centre lies outside the column (" + mm(rho) + " from the axis, the column's radius is " +
+                 mm(m.column_radius_m) + ")";
+        out.push_back(o);
+      } else {
+        add(rho + r - m.column_radius_m, r, "the column's wall");
+      }
+    }
+    for (const Plane& pl : m.planes) add(r - (c - pl.point).dot(pl.normal), r, "a [[plane]]");
+    if (m.mesh.kind != MeshKind::none && c.z() - r < m.mesh.top_z_m) {  // the mesh at rest at t = 0
+      MeshContact mc[kMaxMeshContacts];
+      const int n = mesh_contacts(m.mesh, c, r, mc);
+      for (int k = 0; k < n; ++k) add(mc[k].overlap_m, mc[k].hertz_radius_m, std::string("the mesh (") + to_string(m.mesh.kind) + ")");
+    }
+  }
+}
+
+// The worst elastic impact of the scene at speed v: each of the smallest and the largest
+// particle on one of its own size, on the other size, and on the mesh's sharpest feature.
+struct WorstImpact {
+  double ratio = 0;       // peak overlap / guarded radius
+  double overlap_m = 0;
+  double diameter_m = 0;  // of the particle that overlaps most
+  bool on_wall = false;
+  std::string partner;    // what it meets
+};
+
+WorstImpact worst_impact(const World& w, double v_mps) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  const auto [lo, hi] = std::minmax_element(p.radius.begin(), p.radius.end());
+  const std::size_t i_small = lo - p.radius.begin(), i_large = hi - p.radius.begin();
+  double feature_r = 0;  // 0: flat
+  std::string feature = "a flat wall";
+  if (m.mesh.kind == MeshKind::woven) feature_r = 0.5 * m.mesh.wire_m, feature = "a wire of the mesh";
+  if (m.mesh.kind == MeshKind::bead) feature_r = 0.5 * m.mesh.bead_diameter_m, feature = "a bead of the mesh";
+  WorstImpact worst;
+  auto consider = [&](double ratio, double overlap, double d, bool wall, const std::string& partner) {
+    if (ratio > worst.ratio) worst = {ratio, overlap, d, wall, partner};
+  };
+  for (std::size_t a : {i_small, i_large}) {
+    const double ra = p.radius[a], ma = p.mass[a];
+    for (std::size_t b : {i_small, i_large}) {
+      const double rb = p.radius[b], mb = p.mass[b];
+      const double overlap = hertz_peak_overlap_m(ma * mb / (ma + mb), ra * rb / (ra + rb), m.particle_law.e_star_pa, v_mps);
+      consider(overlap / std::min(ra, rb), overlap, 2 * std::min(ra, rb), false,
+               a == b ? "a particle of its size" : "a particle of the other size");
+    }
+    const double r_eff = feature_r > 0 ? ra * feature_r / (ra + feature_r) : ra;
+    const double overlap = hertz_peak_overlap_m(ma, r_eff, m.wall_law.e_star_pa, v_mps);
+    consider(overlap / ra, overlap, 2 * ra, true, feature);
+  }
+  return worst;
+}
+
+// Scenes that run but whose diagnostics mean less than they seem: said, not refused.
+void note_size_classes(World& w) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  if (w.state.small_initial == 0)
+    w.state.warnings.push_back("no small particles: the residue has no denominator and is written as 0");
+  if (m.mesh.kind == MeshKind::floor || m.mesh.kind == MeshKind::none) return;
+  const double passing = m.passing_diameter_m;
+  double large_min = 1e300, small_max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.size_class[i] == SizeClass::large) large_min = std::min(large_min, 2 * p.radius[i]);
+    else small_max = std::max(small_max, 2 * p.radius[i]);
+  }
+  if (large_min <= passing * (1 + 1e-9))
+    w.state.warnings.push_back("large particles of " + mm(large_min) + " are not larger than the widest sphere an "
+                               "aperture passes (" + mm(passing) + "): they can pass it (at zero overlap when equal) "
+                               "and are then counted as leaked large particles");
+  if (small_max >= passing && w.state.small_initial > 0)
+    w.state.warnings.push_back("small particles of " + mm(small_max) + " cannot pass an aperture (the widest sphere "
+                               "it passes is " + mm(passing) + "): the residue stays 1");
+}
+
+}  // namespace
+
+void preflight(World& w, const SimulationOptions& options) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  if (p.size() == 0) return;
+  const double limit = m.overlap_limit;
+
+  // 2. explicit particles placed overlapping (a generated bed is placed without touching)
+  std::vector<Overlap> overlaps;
+  if (!m.scene.particle.empty()) {
+    pair_overlaps(w, overlaps);
+    wall_overlaps(w, overlaps);
+  }
+  double release_mps = 0;
+  for (const Overlap& o : overlaps) {
+    if (o.ratio > limit) {
+      std::ostringstream os;
+      os << "[[particle]] " << o.i;
+      if (o.j >= 0) {
+        os << " and [[particle]] " << o.j << " overlap by " << percent(o.ratio)
+           << " of the smaller radius at t = 0, beyond the overlap guard (" << percent(limit)
+           << ", a run stops there): " << o.what;
+      } else if (o.ratio > 1e299) {
+        os << ": " << o.what << "; place it inside";
+      } else {
+        os << " overlaps " << o.what.substr(0, o.what.find(';')) << " by " << percent(o.ratio)
+           << " of its radius at t = 0, beyond the overlap guard (" << percent(limit) << ", a run stops there)"
+           << o.what.substr(o.what.find(';'));
+      }
+      throw SceneError("particle[" + std::to_string(o.i) + "].position_m", os.str());
+    }
+    release_mps = std::max(release_mps, o.release_mps);
+  }
+
+  // 3. what the overlaps within the guard release must still be resolved by the step
+  const TimeStepReport& ts = m.time_step;
+  const double v_mps = ts.impact_speed_mps + release_mps;
+  if (release_mps > 0) {
+    const Particles& q = p;
+    const std::size_t i_small = std::min_element(q.radius.begin(), q.radius.end()) - q.radius.begin();
+    const double r = q.radius[i_small], mass = q.mass[i_small];
+    double feature_r = r;
+    if (m.mesh.kind == MeshKind::woven) feature_r = 0.5 * m.mesh.wire_m;
+    if (m.mesh.kind == MeshKind::bead) feature_r = 0.5 * m.mesh.bead_diameter_m;
+    const double t_pair = hertz_contact_duration_s(0.5 * mass, 0.5 * r, m.particle_law.e_star_pa, v_mps);
+    const double t_wall = hertz_contact_duration_s(mass, r * feature_r / (r + feature_r), m.wall_law.e_star_pa, v_mps);
+    const double t_dashpot =
+        std::min(dashpot_time_step_s(m.particle_law.alpha, 0.5 * mass, 0.5 * r, m.particle_law.e_star_pa, v_mps),
+                 dashpot_time_step_s(m.wall_law.alpha, mass, r * feature_r / (r + feature_r), m.wall_law.e_star_pa, v_mps));
+    const double critical =
+        std::min({kRayleighFraction * ts.rayleigh_s, std::min(t_pair, t_wall) / kStepsPerContact, t_dashpot});
+    if (m.dt_s > critical) {
+      std::ostringstream os;
+      os << "the overlaps of the particles as placed release up to " << num(release_mps)
+         << " m/s; at " << num(v_mps) << " m/s the shortest Hertz contact lasts " << num(std::min(t_pair, t_wall))
+         << " s, too short for time.dt_s = " << num(m.dt_s) << " s (" << kStepsPerContact
+         << " steps per contact, and the dashpot resolved); a safe choice is time.dt_s = " << num(auto_time_step_s(critical))
+         << ", or place the particles without overlap";
+      if (!options.allow_unstable) throw StabilityError(os.str() + ", or pass --allow-unstable", 0, -1);
+      w.state.warnings.push_back("running with an unstable time step: " + os.str());
+    }
+  }
+
+  // 1. too soft for the impacts: the guard would stop the run at the first hard impact
+  const WorstImpact worst = worst_impact(w, v_mps);
+  if (worst.ratio > limit) {
+    const double target = kPreflightMargin * limit;
+    const double modulus_factor = std::pow(worst.ratio / target, 2.5);  // overlap ~ E*^(-2/5)
+    const double v_ok = v_mps * std::pow(target / worst.ratio, 1.25);   // overlap ~ v^(4/5)
+    // the wall's E* depends on both moduli: scaling both scales it, the wall's alone may not suffice
+    const std::string key = "material.youngs_modulus_pa";
+    const double modulus = m.scene.material.youngs_modulus_pa;
+    std::ostringstream os;
+    os << key << " = " << num(modulus) << " Pa";
+    if (worst.on_wall && !m.scene.wall.rigid) os << " (wall.youngs_modulus_pa = " << num(m.scene.wall.youngs_modulus_pa) << " Pa)";
+    os << " is too soft for this scene's impacts: a " << mm(worst.diameter_m)
+       << " particle meeting " << worst.partner << " at " << num(v_mps)
+       << " m/s (the largest impact speed expected: the fall from the top of the bed plus twice the mesh's "
+          "peak speed 2 pi F A";
+    if (release_mps > 0) os << ", plus " << num(release_mps) << " m/s from the initial overlaps";
+    os << ") would overlap by " << mm(worst.overlap_m) << ", " << percent(worst.ratio)
+       << " of its radius, beyond the overlap guard (" << percent(limit) << ", a run stops there). " << key << " = "
+       << num(nice_above(modulus * modulus_factor));
+    if (!m.scene.wall.rigid)
+      os << " and wall.youngs_modulus_pa = " << num(nice_above(m.scene.wall.youngs_modulus_pa * modulus_factor));
+    os << ", or impacts below " << num(v_ok) << " m/s (a smaller vibration.amplitude_m or frequency_hz), "
+       << "would keep it within " << percent(target);
+    if (!options.allow_unstable) throw SceneError(key, os.str() + "; or pass --allow-unstable to run it anyway");
+    w.state.warnings.push_back("contacts deeper than the overlap guard expected: " + os.str());
+  }
+  note_size_classes(w);
+}
+
+}  // namespace sievelab
