@@ -56,7 +56,14 @@ std::vector<ExplicitParticle> settled_bed(MeshKind kind, int scale, const std::s
   if (cache.empty() || !read_bed(cache, bed)) {
     Simulation sim(bench_scene(MeshKind::floor, scale), SimulationOptions{threads, false});
     shutter_top_m = sim.world().model.shutter_z_m;
-    sim.settle();
+    if (scale < 100) {
+      sim.settle();  // until no particle moves faster than 1 cm/s
+    } else {
+      // 84,400 particles: Simulation::settle waits for the slowest corner of a 2 m column;
+      // 0.3 s on the shutter (the peers' minimum settling time) leaves the bed at rest but for
+      // a few rattlers, which the 1 mm drop to the floor and the first steps shake out anyway
+      for (int k = 0; k < 30000; ++k) step_world(sim.world());
+    }
     for (const auto& r : sim.particle_rows()) {
       ExplicitParticle e;
       e.position_m = {r.x_m, r.y_m, r.z_m - shutter_top_m};  // resting on z = 0

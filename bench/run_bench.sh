@@ -69,18 +69,22 @@ awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *
   function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
     for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
   { peer[NR] = get($0, "peer"); line[NR] = $0
-    if (peer[NR] == "liggghts" && get($0, "ranks") == 1) ref = get($0, "particle_steps_per_s") }
+    if (peer[NR] == "liggghts" && get($0, "ranks") == 1) { ref = get($0, "particle_steps_per_s"); refc = get($0, "particle_steps_per_cpu_s") } }
   END {
     printf "machine: %s; load1 at the end %s\n", machine, get(line[NR], "load1")
-    printf "%-9s %-6s %4s %7s %8s %11s %8s %7s %10s %9s %9s %s\n", "code", "scene", "thr", "n", "wall_s",
-           "p-steps/s", "RTF", "ratio", "height_m", "contacts", "RSS_KiB", "stat"
+    # ratio: particle-steps per wall second against LIGGGHTS on one rank; ratio_cpu: per CPU
+    # second of the timed run (all threads), which a loaded machine disturbs less
+    printf "%-9s %-6s %4s %7s %8s %10s %8s %6s %10s %9s %9s %7s %8s\n", "code", "scene", "thr", "n", "wall_s",
+           "p-steps/s", "RTF", "ratio", "p-st/cpu-s", "ratio_cpu", "height_m", "contact", "RSS_KiB"
     for (r = 1; r <= NR; r++) {
       l = line[r]; th = get(l, "threads"); if (th == "") th = get(l, "ranks")
       ps = get(l, "particle_steps_per_s"); ratio = (ref > 0 ? sprintf("%.2f", ps / ref) : "-")
+      pc = get(l, "particle_steps_per_cpu_s"); ratioc = (refc > 0 && pc > 0 ? sprintf("%.2f", pc / refc) : "-")
       rss = get(l, "time_v_max_rss_kib"); if (rss == "") rss = "-"
-      printf "%-9s %-6s %4s %7s %8s %11s %8s %7s %10s %9s %9s %s\n", peer[r], get(l, "scene"), th, get(l, "n"),
-             get(l, "wall_s"), ps, get(l, "realtime_factor"), ratio, get(l, "mean_height_m"),
-             get(l, "contacts_per_particle"), rss, get(l, "stat")
+      printf "%-9s %-6s %4s %7s %8s %10s %8s %6s %10s %9s %9s %7s %8s\n", peer[r], get(l, "scene"), th, get(l, "n"),
+             get(l, "wall_s"), ps, get(l, "realtime_factor"), ratio, pc, ratioc, get(l, "mean_height_m"),
+             get(l, "contacts_per_particle"), rss
     }
+    printf "(medians of the runs by wall time: %s)\n", get(line[NR], "stat")
   }' "$results"
 echo "# result lines: $results" >&2

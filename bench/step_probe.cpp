@@ -71,6 +71,12 @@ bool read_dump(const std::string& path, std::vector<ExplicitParticle>& out) {
   return !out.empty();
 }
 
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 double load1() {
   std::ifstream f("/proc/loadavg");
   double l = 0;
@@ -83,6 +89,7 @@ double load1() {
 int main(int argc, char** argv) {
   std::string mesh = "floor", dump, cache_dir = ".", write_bed;
   int scale = 1, threads = 1, reps = 1;
+  bool generic = false, frictionless = false;
   double timed_s = 0.2;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
@@ -98,10 +105,13 @@ int main(int argc, char** argv) {
     else if (k == "--dump") dump = next();
     else if (k == "--cache-dir") cache_dir = next();
     else if (k == "--write-bed") write_bed = next();
+    else if (k == "--generic") generic = true;            // the generic force pass (World::generic_step)
+    else if (k == "--frictionless") frictionless = true;  // friction_particle = friction_wall = 0
     else {
       std::fprintf(stderr,
                    "usage: %s [--mesh floor|woven|plate|bead|none] [--scale K] [--threads N] [--timed-s T]\n"
-                   "          [--reps R] [--dump LIGGGHTS_DUMP] [--cache-dir DIR] [--write-bed FILE]\n", argv[0]);
+                   "          [--reps R] [--dump LIGGGHTS_DUMP] [--cache-dir DIR] [--write-bed FILE]\n"
+                   "          [--generic] [--frictionless]\n", argv[0]);
       return k == "-h" || k == "--help" ? 0 : 2;
     }
   }
@@ -116,28 +126,32 @@ int main(int argc, char** argv) {
   if (!write_bed.empty()) bench::write_bed(write_bed, bed);
   Scene scene = bench::bench_scene(kind, scale);
   scene.particle = bed;
+  if (frictionless) scene.contact.friction_particle = scene.contact.friction_wall = 0;
   for (int rep = 1; rep <= reps; ++rep) {
     Simulation sim(scene, SimulationOptions{threads, false});
+    sim.world().generic_step = generic;
     const bench::BedStats st = bench::bed_stats(sim);
     const auto steps = static_cast<std::uint64_t>(timed_s / scene.time.dt_s + 0.5);
     double particle_steps = 0;
     CALLGRIND_START_INSTRUMENTATION;
+    const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     for (std::uint64_t k = 0; k < steps; ++k) {
       particle_steps += sim.particle_count();
       sim.step();
     }
     const auto t1 = std::chrono::steady_clock::now();
+    const double cpu = cpu_seconds() - cpu0;
     CALLGRIND_STOP_INSTRUMENTATION;
     const double wall = std::chrono::duration<double>(t1 - t0).count();
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peer=sievelab scene=%s n=%zu scale=%d threads=%d steps=%llu dt_s=%g wall_s=%.4f "
                 "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f contacts_per_particle=%.3f "
-                "n_end=%d peak_rss_kib=%ld load1=%.2f run=%d\n",
+                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g peak_rss_kib=%ld load1=%.2f run=%d\n",
                 mesh.c_str(), bed.size(), scale, sim.threads(), static_cast<unsigned long long>(steps),
                 scene.time.dt_s, wall, particle_steps / wall, steps * scene.time.dt_s / wall, st.mean_height_m,
-                st.contacts_per_particle, sim.particle_count(), ru.ru_maxrss, load1(), rep);
+                st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu, ru.ru_maxrss, load1(), rep);
     std::fflush(stdout);
   }
   return 0;

@@ -25,6 +25,7 @@
 
 #include "core/mesh/mesh_features.hpp"
 #include "core/sim/energy.hpp"
+#include "core/sim/pair_kernel.hpp"
 #include "core/sim/world.hpp"
 
 namespace sievelab {
@@ -111,9 +112,17 @@ View view_of(Particles& p, VerletList& l) {
           l.touching.data(), l.partner.data(), l.offset.data(), l.cross_begin.data()};
 }
 
-// Particle-particle contact of the pair k = (i, j); false when not touching.
-inline bool pair_contact(const View& p, const ContactLaw& law, double dt, std::uint32_t i, std::uint32_t j,
-                         std::size_t k, ContactForce& c, Vec3& n, double& overlap) {
+// What a touching pair gives both particles.
+struct PairResult {
+  PairForce c;
+  double nt[3];  // n x F_t: the torque on each is -(its radius) nt
+  double overlap;
+};
+
+// Particle-particle contact of the pair k = (i, j) (pair_kernel.hpp: hertz_mindlin's numbers);
+// false when not touching.
+inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstants& pc, double dt, std::uint32_t i,
+                         std::uint32_t j, std::size_t k, PairResult& out) {
   const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
   const double rsum = p.radius[i] + p.radius[j];
   const double dist2 = dx * dx + dy * dy + dz * dz;
@@ -125,18 +134,20 @@ inline bool pair_contact(const View& p, const ContactLaw& law, double dt, std::u
     }
     return false;
   }
-  const Vec3 d(dx, dy, dz);
   const double dist = std::sqrt(dist2);
-  n = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
-  overlap = rsum - dist;
-  const Vec3 wi(p.wx[i], p.wy[i], p.wz[i]), wj(p.wx[j], p.wy[j], p.wz[j]);
-  const Vec3 v_rel = Vec3(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.vz[i] - p.vz[j]) -
-                     (p.radius[i] * wi + p.radius[j] * wj).cross(n);
-  const double r_eff = p.radius[i] * p.radius[j] / rsum;
-  const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-  Vec3 xi(xi_k[0], xi_k[1], xi_k[2]);
-  c = hertz_mindlin(law, overlap, r_eff, m_eff, n, v_rel, xi, dt);
-  xi_k[0] = xi.x(); xi_k[1] = xi.y(); xi_k[2] = xi.z();
+  double n[3] = {0, 0, 1};
+  if (dist > 0) { n[0] = dx / dist; n[1] = dy / dist; n[2] = dz / dist; }
+  out.overlap = rsum - dist;
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double w0 = ri * p.wx[i] + rj * p.wx[j], w1 = ri * p.wy[i] + rj * p.wy[j], w2 = ri * p.wz[i] + rj * p.wz[j];
+  const double v_rel[3] = {(p.vx[i] - p.vx[j]) - (w1 * n[2] - w2 * n[1]),
+                           (p.vy[i] - p.vy[j]) - (w2 * n[0] - w0 * n[2]),
+                           (p.vz[i] - p.vz[j]) - (w0 * n[1] - w1 * n[0])};
+  pair_kernel(law, pc, out.overlap, n, v_rel, xi_k, dt, out.c);
+  const double* ft = out.c.tangential;
+  out.nt[0] = n[1] * ft[2] - n[2] * ft[1];
+  out.nt[1] = n[2] * ft[0] - n[0] * ft[2];
+  out.nt[2] = n[0] * ft[1] - n[1] * ft[0];
   p.touching[k] = 1;
   return true;
 }
@@ -148,23 +159,21 @@ inline bool pair_contact(const View& p, const ContactLaw& law, double dt, std::u
   VerletList& list = w.state.neighbours;
   const View p = view_of(particles, list);
   const ContactLaw& law = w.model.particle_law;
+  const PairConstants* constants = w.pair_constants.data();
   const double dt = w.model.dt_s;
   double* out_all = w.cross_out.data();
   for (std::uint32_t i = begin; i < end; ++i) {
     std::uint32_t slot = list.cross_slot[i];
     for (std::uint32_t k = list.cross_begin[i]; k < list.offset[i + 1]; ++k, ++slot) {
       const std::uint32_t j = list.partner[k];
-      ContactForce c;
-      Vec3 n;
-      double overlap;
-      if (!pair_contact(p, law, dt, i, j, k, c, n, overlap)) continue;
-      const Vec3 nt = n.cross(c.tangential);
+      PairResult pr;
+      if (!pair_contact(p, law, constants[k], dt, i, j, k, pr)) continue;
       double* out = out_all + 8 * static_cast<std::size_t>(slot);
-      out[0] = c.force.x(); out[1] = c.force.y(); out[2] = c.force.z();
-      out[3] = nt.x(); out[4] = nt.y(); out[5] = nt.z();
-      out[6] = 0.5 * c.dissipated_j;
-      out[7] = 0.5 * c.elastic_j;
-      note_overlap(guard, overlap / std::min(p.radius[i], p.radius[j]), particles.id[i]);
+      out[0] = pr.c.force[0]; out[1] = pr.c.force[1]; out[2] = pr.c.force[2];
+      out[3] = pr.nt[0]; out[4] = pr.nt[1]; out[5] = pr.nt[2];
+      out[6] = 0.5 * pr.c.dissipated_j;
+      out[7] = 0.5 * pr.c.elastic_j;
+      note_overlap(guard, pr.overlap / std::min(p.radius[i], p.radius[j]), particles.id[i]);
     }
   }
 }
@@ -234,6 +243,7 @@ template <int Kind, bool Column, bool Planes>
   double* __restrict elastic_sum = w.elastic.data();
   double* __restrict dissipated_sum = w.dissipated_step.data();
   const View v = view_of(p, list);
+  const PairConstants* __restrict constants = w.pair_constants.data();
   WallHistory* __restrict wall = p.wall.data();
   const std::uint32_t* __restrict id = p.id.data();
   const std::uint32_t *__restrict cross_in_offset = list.cross_in_offset.data(), *__restrict cross_in = list.cross_in.data();
@@ -267,22 +277,20 @@ template <int Kind, bool Column, bool Planes>
     // 2. pairs inside the block: into i here, into j (a later particle) in memory
     for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
       const std::uint32_t j = v.partner[k];
-      ContactForce c;
-      Vec3 n;
-      double overlap;
-      if (!pair_contact(v, plaw, dt, i, j, k, c, n, overlap)) continue;
-      const Vec3 nt = n.cross(c.tangential);
-      const double half_dissipated = 0.5 * c.dissipated_j, half_elastic = 0.5 * c.elastic_j;
-      f += c.force;
-      t -= r * nt;
+      PairResult pr;
+      if (!pair_contact(v, plaw, constants[k], dt, i, j, k, pr)) continue;
+      const double* fc = pr.c.force;
+      const double half_dissipated = 0.5 * pr.c.dissipated_j, half_elastic = 0.5 * pr.c.elastic_j;
+      f += Vec3(fc[0], fc[1], fc[2]);
+      t -= r * Vec3(pr.nt[0], pr.nt[1], pr.nt[2]);
       dissipated += half_dissipated;
       elastic += half_elastic;
-      v.fx[j] -= c.force.x(); v.fy[j] -= c.force.y(); v.fz[j] -= c.force.z();
+      v.fx[j] -= fc[0]; v.fy[j] -= fc[1]; v.fz[j] -= fc[2];
       const double rj = v.radius[j];
-      v.tx[j] -= rj * nt.x(); v.ty[j] -= rj * nt.y(); v.tz[j] -= rj * nt.z();
+      v.tx[j] -= rj * pr.nt[0]; v.ty[j] -= rj * pr.nt[1]; v.tz[j] -= rj * pr.nt[2];
       dissipated_sum[j] += half_dissipated;
       elastic_sum[j] += half_elastic;
-      note_overlap(guard, overlap / std::min(r, rj), id[i]);
+      note_overlap(guard, pr.overlap / std::min(r, rj), id[i]);
     }
     // 3. its cross pairs, from the slots pass B filled
     std::uint32_t slot = cross_slot[i];
@@ -385,6 +393,16 @@ void force_passes(World& w, Guard& guard, bool kick) {
   w.elastic.resize(n);
   w.dissipated_step.resize(n);
   if (s.particles.wall_live.size() != n) s.particles.wall_live.assign(n, kWallSlots);
+  if (w.constants_build != list.builds || w.pair_constants.size() != list.pairs()) {
+    // once per list build: what each pair's contact needs that only the pair decides
+    const Particles& p = s.particles;
+    w.pair_constants.resize(list.pairs());
+    for (std::size_t k = 0; k < list.pairs(); ++k) {
+      const std::uint32_t i = list.owner[k], j = list.partner[k];
+      w.pair_constants[k] = pair_constants(m.particle_law, p.radius[i], p.radius[j], p.mass[i], p.mass[j], m.dt_s);
+    }
+    w.constants_build = list.builds;
+  }
   PassConstants pc;
   pc.dt = m.dt_s;
   pc.h = 0.5 * m.dt_s;

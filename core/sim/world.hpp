@@ -14,6 +14,7 @@
 #include "core/mesh/mesh.hpp"
 #include "core/model/scene.hpp"
 #include "core/neighbor/verlet_list.hpp"
+#include "core/sim/pair_kernel.hpp"
 #include "core/sim/particles.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/sim/vibration.hpp"
@@ -101,6 +102,8 @@ class World {
   std::vector<double> elastic;          // (n) elastic energy in the particle's contacts (pairs halved)
   std::vector<double> dissipated_step;  // (n) scratch: dissipated in the particle's contacts this step
   std::array<Guard, kMaxThreads> thread_guards{};  // per-thread results of a pass
+  std::vector<PairConstants> pair_constants;       // (pairs) of the list build constants_build
+  std::uint64_t constants_build = ~std::uint64_t{0};
   // Run the generic force pass (every scene feature tested at run time) instead of the one
   // specialised for this scene: the same numbers, for benchmarks of what specialising saves.
   bool generic_step = false;
