@@ -1,21 +1,19 @@
 // The energy ledger and its guard in the simplest sieve-like scenes: one sphere bouncing on a
-// floor or on a vibrating woven mesh. Two of these FAIL at present (reported to the lead):
+// floor or on a vibrating woven mesh. Regression tests of two defects found with them (both
+// fixed in core since):
 //
-// 1. check_energy (core/sim/energy.cpp, "const double scale = l.work_in_j + ...") counts the
-//    mesh's work on the particles, work_in, with its sign in the energy "that flowed". A sphere
-//    that lands while the mesh moves down gives energy to the mesh (work_in < 0); once that
-//    exceeds the bed's other energies (here at t = 0.02 s: work_in = -1.1e-4 J against a bed
-//    scale of 8e-5 J) the scale is negative and any positive residual, however small (2.9e-7 J,
-//    0.2 % of the energy that moved), stops the run: "energy grew with no source". |work_in|
-//    belongs there (with it this run completes).
-// 2. With friction the ledger does not close as dt -> 0: an oblique bounce on a still floor
-//    (mu = 0.5, e = 0.9) leaves a residual of +5.7 %, +3.5 %, +3.0 % of the dissipated energy
-//    at dt = 1e-5, 2.5e-6, 6.25e-7 s, while the same bounce without friction closes to 0.16 %,
-//    0.04 %, 0.01 % (first order in dt). Likely cause: the Mindlin spring's stiffness
-//    k_t = 8 G* sqrt(R delta) changes with the overlap while the history xi is kept, so the
-//    stored 1/2 k_t |xi|^2 changes by 1/2 (k_t,new - k_t,old) |xi|^2 per step with no work
-//    booked for it (contact_law.hpp books spring_gain at the new k_t only); over a damped
-//    impact loading and unloading do not cancel.
+// 1. check_energy counted the mesh's work on the particles, work_in, with its sign in the
+//    energy "that flowed". A sphere that lands while the mesh moves down gives energy to the
+//    mesh (work_in < 0); once that exceeded the bed's other energies (here at t = 0.02 s:
+//    work_in = -1.1e-4 J against a bed scale of 8e-5 J) the scale went negative and a residual
+//    of 2.9e-7 J (0.2 % of the energy that moved) stopped the run as "energy grew with no
+//    source" (fixed in d3659c9: |work_in|).
+// 2. With friction the ledger did not close as dt -> 0: an oblique bounce on a still floor
+//    (mu = 0.5, e = 0.9) left +5.7 %, +3.5 %, +3.0 % of the dissipated energy at dt = 1e-5,
+//    2.5e-6, 6.25e-7 s, while the frictionless bounce closed to 0.16 %, 0.04 %, 0.01 %: the
+//    Mindlin stiffness k_t ~ sqrt(delta) changes under a kept history and the energy
+//    1/2 (k_t,new - k_t,old) |xi|^2 was not booked (fixed in dfc7057: trapezoid rule with the
+//    stiffening booked).
 #include <gtest/gtest.h>
 
 #include <cmath>
