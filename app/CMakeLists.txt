@@ -28,6 +28,8 @@ add_library(sievelab_app_lib STATIC
   progress.cpp
   frame_hook.cpp
   run_command.cpp
+  converge_study.cpp
+  converge_command.cpp
   export/stl_mesh.cpp
   export/liggghts_deck.cpp
   info_commands.cpp)

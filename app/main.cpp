@@ -2,6 +2,7 @@
 // info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
 #include <CLI/CLI.hpp>
 
+#include "app/converge_command.hpp"
 #include "app/export/liggghts_deck.hpp"
 #include "app/info_commands.hpp"
 #include "app/run_command.hpp"
@@ -54,6 +55,21 @@ int main(int argc, char** argv) {
   add_scene_arguments(*check_cmd, check_scene, check_sets);
   check_cmd->add_flag("--print", check_print, "print the resolved scene (every key) as TOML");
 
+  ConvergeOptions converge;  // app/converge_command.hpp
+  CLI::App* converge_cmd = app.add_subcommand("converge", "run a scene on a ladder of time steps: error against "
+                                                          "wall time (converge.csv, converge.png) in --out");
+  add_scene_arguments(*converge_cmd, converge.scene, converge.sets);
+  converge_cmd->add_option("--dt", converge.dts_s, "time steps, s (default: critical x 1, 1/2, 1/4, 1/8)")->delimiter(',');
+  converge_cmd->add_option("--seeds", converge.seeds, "seeds per time step (screening scenes)")->default_val(3);
+  converge_cmd->add_option("--skin", converge.skins, "neighbour skins / smallest radius (default: the engine's)")
+      ->delimiter(',');
+  converge_cmd->add_option("--threads", converge.threads, "threads of the force loop (0: all cores)")->default_val(0);
+  converge_cmd->add_option("--out", converge.out_dir, "output folder")->required();
+  converge_cmd->add_flag("--allow-unstable", converge.allow_unstable, "run steps above the critical one (they warn)");
+  converge_cmd->add_flag("--force", converge.force, "write into a non-empty --out folder");
+  converge_cmd->add_flag("-q,--quiet", converge.quiet, "no progress output");
+  converge_cmd->add_flag("--cpu-time", converge.plot_cpu_time, "plot CPU rather than wall time (a shared machine)");
+
   CLI::App* presets_cmd = app.add_subcommand("presets", "list the preset scenes");
   CLI::App* keys_cmd = app.add_subcommand("keys", "list every scene key with its allowed range and default");
 
@@ -81,6 +97,7 @@ int main(int argc, char** argv) {
 
   if (run_cmd->parsed()) return run_command(run);
   if (check_cmd->parsed()) return check_command(check_scene, check_sets, check_print);
+  if (converge_cmd->parsed()) return converge_command(converge);
   if (presets_cmd->parsed()) return presets_command();
   if (keys_cmd->parsed()) return keys_command();
   if (liggghts_cmd->parsed()) return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m);

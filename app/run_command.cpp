@@ -12,6 +12,7 @@
 #include "app/progress.hpp"
 #include "app/scene_file.hpp"
 #include "app/summary_json.hpp"
+#include "core/sim/energy.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -286,6 +287,14 @@ int run_command(const RunOptions& options) {
                 static_cast<unsigned long long>(summary.steps), summary.step_wall_time_s, summary.steps_per_second(),
                 summary.real_time_factor(), summary.final_sample ? summary.final_sample->residue : 1.0);
   progress.message(done);
+  if (summary.energy) {  // the run's own error beside its cost (core/sim/energy.hpp: energy_balance)
+    const EnergyBalance balance = energy_balance(*summary.energy);
+    progress.message("sievelab run: " + balance.message + "; wall time " + short_number(seconds_since(start)) + " s");
+    if (balance.warning) {
+      std::fprintf(stderr, "sievelab run: warning: %s\n", balance.message.c_str());
+      summary.warnings.push_back(balance.message);
+    }
+  }
   return finish(kExitOk);
 }
 

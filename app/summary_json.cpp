@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/sim/energy.hpp"
+
 namespace sievelab {
 
 namespace {
@@ -32,9 +34,11 @@ ordered_json time_step_json(const TimeStepReport& t) {
 }
 
 ordered_json energy_json(const EnergyLedger& e) {
+  const EnergyBalance b = energy_balance(e);  // core/sim/energy.hpp: what was put through, the threshold
   return {{"kinetic_j", e.kinetic_j},     {"potential_j", e.potential_j}, {"elastic_j", e.elastic_j},
           {"work_in_j", e.work_in_j},     {"dissipated_j", e.dissipated_j}, {"initial_j", e.initial_j},
-          {"residual_j", e.residual_j()}};
+          {"residual_j", e.residual_j()}, {"reference_j", b.reference_j},  {"residual_relative", b.relative},
+          {"warning_threshold", kEnergyWarningFraction}};
 }
 
 template <class T>
@@ -67,6 +71,7 @@ std::string summary_json_text(const RunSummary& s) {
   j["final_residue"] = s.final_sample ? ordered_json(s.final_sample->residue) : ordered_json(nullptr);
   j["final_sample"] = s.final_sample ? sample_json(*s.final_sample) : ordered_json(nullptr);
   j["energy"] = s.energy ? energy_json(*s.energy) : ordered_json(nullptr);
+  j["energy_warning"] = s.energy ? ordered_json(energy_balance(*s.energy).warning) : ordered_json(nullptr);
   j["warnings"] = s.warnings;
   j["partial"] = s.partial;
   j["stopped"] = s.stopped.empty() ? ordered_json(nullptr) : ordered_json(s.stopped);

@@ -20,7 +20,9 @@ double nice_number(double x, bool round) {
 
 struct Bounds {
   double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  bool log = false;  // bounds of log10(v), positive values only
   void add(double v) {
+    if (log) v = v > 0 ? std::log10(v) : NAN;
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
 };
@@ -32,7 +34,30 @@ struct Axis {
   int decimals = 0;
 };
 
+// A log axis spans whole decades of the data (or the fixed range, widened to decades) with a
+// tick at each decade; axis.min/max and the ticks are log10 values.
+Axis make_log_axis(const AxisRange& range, Bounds data) {
+  Axis axis;
+  double lo = data.lo, hi = data.hi;
+  if (!range.automatic && range.min > 0 && range.max > range.min) lo = std::log10(range.min), hi = std::log10(range.max);
+  if (!(lo <= hi)) lo = 0, hi = 1;
+  axis.min = std::floor(lo + 1e-9);
+  axis.max = std::max(std::ceil(hi - 1e-9), axis.min + 1);
+  for (double v = axis.min; v <= axis.max + 1e-9; v += 1) axis.ticks.push_back(v);
+  return axis;
+}
+
+// "0.01", "1", "100" within 1e-3..1e4, else "1e-05"
+std::string format_decade(double exponent) {
+  char text[32];
+  const int k = static_cast<int>(std::lround(exponent));
+  if (k >= -3 && k <= 4) std::snprintf(text, sizeof text, "%.*f", std::max(0, -k), std::pow(10.0, k));
+  else std::snprintf(text, sizeof text, "1e%d", k);
+  return text;
+}
+
 Axis make_axis(const AxisRange& range, Bounds data, int target) {
+  if (range.log) return make_log_axis(range, data);
   Axis axis;
   double lo = range.min, hi = range.max;
   if (range.automatic) {
@@ -79,6 +104,16 @@ bool clip_segment(const PlotArea& area, const std::array<float, 2>& a, const std
   return t0 <= t1;
 }
 
+// One filled square per point inside the plot area.
+void add_markers(std::vector<PlotItem>& items, const PlotArea& area, const PlotSeries& s, PlotColour colour,
+                 float size_px) {
+  for (std::size_t i = 0; i < std::min(s.xs.size(), s.ys.size()); ++i) {
+    const float x = area.x_to_px(s.xs[i]), y = area.y_to_px(s.ys[i]);
+    if (!std::isfinite(x + y) || x < area.left || x > area.right || y < area.top || y > area.bottom) continue;
+    items.push_back(PlotRect{x - 0.5f * size_px, y - 0.5f * size_px, x + 0.5f * size_px, y + 0.5f * size_px, colour, 0});
+  }
+}
+
 // The series as polylines clipped to the plot area, broken at non-finite points.
 void add_curve(std::vector<PlotItem>& items, const PlotArea& area, const PlotSeries& s, PlotColour colour,
                float width_px) {
@@ -112,6 +147,7 @@ struct LegendEntry {
   std::string name;
   PlotColour colour;
   float width_px;
+  bool marker = false;
 };
 
 // The legend in the corner of the plot area that covers the fewest data points.
@@ -143,7 +179,12 @@ void add_legend(std::vector<PlotItem>& items, const PlotArea& area, const PlotSp
   items.push_back(PlotRect{x0, y0, x0 + w, y0 + h, style.legend_frame, 1});
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const float y = y0 + pad + row * (static_cast<float>(k) + 0.5f);
-    items.push_back(segment(x0 + pad, y, x0 + pad + swatch, y, entries[k].colour, entries[k].width_px));
+    if (entries[k].marker) {
+      const float c = x0 + pad + 0.5f * swatch, h = 0.3f * style.font_px;
+      items.push_back(PlotRect{c - h, y - h, c + h, y + h, entries[k].colour, 0});
+    } else {
+      items.push_back(segment(x0 + pad, y, x0 + pad + swatch, y, entries[k].colour, entries[k].width_px));
+    }
     items.push_back(PlotText{entries[k].name, x0 + 2 * pad + swatch, y, style.font_px, style.text, TextAlign::left,
                              TextBaseline::middle});
   }
@@ -184,6 +225,7 @@ PlotPrimitives layout_plot(const PlotSpec& spec, float width_px, float height_px
   out.background = style.background;
 
   Bounds xb, yb;
+  xb.log = spec.x.log, yb.log = spec.y.log;
   for (const PlotSeries& s : spec.series) {
     for (double x : s.xs) xb.add(x);
     for (double y : s.ys) yb.add(y);
@@ -192,11 +234,12 @@ PlotPrimitives layout_plot(const PlotSpec& spec, float width_px, float height_px
   const Axis ya = make_axis(spec.y, yb, style.target_tick_count);
   std::vector<std::string> y_labels;
   float y_label_width = 0;
+  const auto tick_text = [](const Axis& a, bool log, double v) { return log ? format_decade(v) : format_tick(v, a.decimals); };
   for (double v : ya.ticks) {
-    y_labels.push_back(format_tick(v, ya.decimals));
+    y_labels.push_back(tick_text(ya, spec.y.log, v));
     y_label_width = std::max(y_label_width, measure(y_labels.back(), style.font_px));
   }
-  const std::string last_x = xa.ticks.empty() ? "" : format_tick(xa.ticks.back(), xa.decimals);
+  const std::string last_x = xa.ticks.empty() ? "" : tick_text(xa, spec.x.log, xa.ticks.back());
 
   const float f = style.font_px, tick = style.tick_length_px, m = style.margin_px;
   PlotArea& area = out.area;
@@ -205,11 +248,15 @@ PlotPrimitives layout_plot(const PlotSpec& spec, float width_px, float height_px
   area.right = width_px - m - std::max(0.5f * measure(last_x, f), 0.5f * f);
   area.bottom = height_px - m - (spec.x_label.empty() ? 0 : 1.5f * f) - 1.3f * f - tick;
   area.x_min = xa.min, area.x_max = xa.max, area.y_min = ya.min, area.y_max = ya.max;
+  area.x_log = spec.x.log, area.y_log = spec.y.log;
+  // grid and ticks are at axis values (log10 on a log axis); to pixels without the log
+  PlotArea linear = area;
+  linear.x_log = linear.y_log = false;
   std::vector<PlotItem>& items = out.items;
 
   // Grid, then the curves (earlier runs behind), then the frame, ticks and labels over them.
-  for (double v : xa.ticks) items.push_back(segment(area.x_to_px(v), area.top, area.x_to_px(v), area.bottom, style.grid, style.grid_width_px));
-  for (double v : ya.ticks) items.push_back(segment(area.left, area.y_to_px(v), area.right, area.y_to_px(v), style.grid, style.grid_width_px));
+  for (double v : xa.ticks) items.push_back(segment(linear.x_to_px(v), area.top, linear.x_to_px(v), area.bottom, style.grid, style.grid_width_px));
+  for (double v : ya.ticks) items.push_back(segment(area.left, linear.y_to_px(v), area.right, linear.y_to_px(v), style.grid, style.grid_width_px));
   std::vector<LegendEntry> legend;
   bool any_previous = false;
   for (const PlotSeries& s : spec.series) {
@@ -217,20 +264,21 @@ PlotPrimitives layout_plot(const PlotSpec& spec, float width_px, float height_px
   }
   for (const PlotSeries& s : spec.series) {
     if (s.previous) continue;
-    add_curve(items, area, s, s.colour, style.line_width_px);
-    legend.push_back({s.name, s.colour, style.line_width_px});
+    if (s.markers) add_markers(items, area, s, s.colour, 0.6f * style.font_px);
+    else add_curve(items, area, s, s.colour, style.line_width_px);
+    legend.push_back({s.name, s.colour, style.line_width_px, s.markers});
   }
   if (any_previous) legend.push_back({"previous runs", style.previous, style.previous_line_width_px});
 
   items.push_back(PlotRect{area.left, area.top, area.right, area.bottom, style.axis, style.axis_width_px});
   for (double v : xa.ticks) {
-    const float x = area.x_to_px(v);
+    const float x = linear.x_to_px(v);
     items.push_back(segment(x, area.bottom, x, area.bottom + tick, style.axis, style.axis_width_px));
-    items.push_back(PlotText{format_tick(v, xa.decimals), x, area.bottom + tick + 0.2f * f, f, style.text,
+    items.push_back(PlotText{tick_text(xa, spec.x.log, v), x, area.bottom + tick + 0.2f * f, f, style.text,
                              TextAlign::centre, TextBaseline::top});
   }
   for (std::size_t k = 0; k < ya.ticks.size(); ++k) {
-    const float y = area.y_to_px(ya.ticks[k]);
+    const float y = linear.y_to_px(ya.ticks[k]);
     items.push_back(segment(area.left - tick, y, area.left, y, style.axis, style.axis_width_px));
     items.push_back(PlotText{y_labels[k], area.left - tick - 0.25f * f, y, f, style.text, TextAlign::right,
                              TextBaseline::middle});

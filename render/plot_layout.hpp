@@ -10,6 +10,7 @@
 //   p.area.x_to_px(1.0)  // where x = 1 lies on the image
 #pragma once
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -27,11 +28,13 @@ struct PlotSeries {
   std::vector<double> xs, ys;  // same length; non-finite points break the curve
   PlotColour colour;
   bool previous = false;       // an earlier run: drawn thin and behind, one legend entry for all
+  bool markers = false;        // one square marker per point, no line (work-precision plots)
 };
 
 struct AxisRange {
   bool automatic = true;       // from the data, widened to nice tick values
   double min = 0, max = 1;     // used when not automatic
+  bool log = false;            // log10 scale, ticks at the decades; values <= 0 are not drawn
 };
 
 struct PlotSpec {
@@ -76,9 +79,16 @@ using PlotItem = std::variant<PlotRect, PlotPolyline, PlotText>;
 // Where the data lie: the plot area in pixels and the data range it spans.
 struct PlotArea {
   float left = 0, top = 0, right = 1, bottom = 1;
-  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
-  float x_to_px(double x) const { return left + static_cast<float>((x - x_min) / (x_max - x_min)) * (right - left); }
-  float y_to_px(double y) const { return bottom - static_cast<float>((y - y_min) / (y_max - y_min)) * (bottom - top); }
+  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  // of log10(value) on a log axis
+  bool x_log = false, y_log = false;
+  float x_to_px(double x) const {
+    if (x_log) x = x > 0 ? std::log10(x) : NAN;
+    return left + static_cast<float>((x - x_min) / (x_max - x_min)) * (right - left);
+  }
+  float y_to_px(double y) const {
+    if (y_log) y = y > 0 ? std::log10(y) : NAN;
+    return bottom - static_cast<float>((y - y_min) / (y_max - y_min)) * (bottom - top);
+  }
 };
 
 struct PlotPrimitives {
