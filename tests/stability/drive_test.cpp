@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <sstream>
 
 #include "stability_case.hpp"
 
@@ -30,8 +32,16 @@ TEST_P(StrongDrive, GammaThirtyRunsStably) {
   }
   expect_stable(o, 10000);
 }
+// the test names say the drive: F100Hz_A745um, ...
+void PrintTo(const Drive& d, std::ostream* os) { *os << d.frequency_hz << " Hz, " << d.amplitude_m << " m"; }
 INSTANTIATE_TEST_SUITE_P(Gamma30, StrongDrive,
-                         ::testing::Values(Drive{100.0, 0.745e-3}, Drive{38.6, 5e-3}, Drive{70.5, 1.5e-3}));
+                         ::testing::Values(Drive{100.0, 0.745e-3}, Drive{38.6, 5e-3}, Drive{70.5, 1.5e-3}),
+                         [](const ::testing::TestParamInfo<Drive>& info) {
+                           std::ostringstream name;
+                           name << "F" << static_cast<int>(info.param.frequency_hz) << "Hz_A"
+                                << std::lround(info.param.amplitude_m * 1e6) << "um";
+                           return name.str();
+                         });
 
 // dt = 3 x critical: refused, naming the critical step and a dt that is safe; allowed
 // explicitly, it runs but never silently (the warning is the run's first output).

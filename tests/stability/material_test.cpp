@@ -55,7 +55,8 @@ TEST_P(Restitution, RunsStablyOrIsRefusedForTheDashpot) {
   }
   expect_stable(o, 5000);
 }
-INSTANTIATE_TEST_SUITE_P(Extremes, Restitution, ::testing::Values(0.01, 1.0));
+INSTANTIATE_TEST_SUITE_P(Extremes, Restitution, ::testing::Values(0.01, 1.0),
+                         [](const ::testing::TestParamInfo<double>& info) { return info.param < 0.1 ? "e0_01" : "e1"; });
 
 class Friction : public ::testing::TestWithParam<double> {};
 TEST_P(Friction, RunsStably) {
@@ -63,7 +64,8 @@ TEST_P(Friction, RunsStably) {
   s.contact.friction_particle = s.contact.friction_wall = GetParam();
   expect_stable(run_case(s, kDuration), 5000);
 }
-INSTANTIATE_TEST_SUITE_P(Extremes, Friction, ::testing::Values(0.0, 1.0));
+INSTANTIATE_TEST_SUITE_P(Extremes, Friction, ::testing::Values(0.0, 1.0),
+                         [](const ::testing::TestParamInfo<double>& info) { return info.param == 0 ? "mu0" : "mu1"; });
 
 }  // namespace
 }  // namespace sievelab::stability
