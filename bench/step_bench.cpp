@@ -50,7 +50,7 @@ void BM_Step(benchmark::State& state) {
   Simulation sim(scene, SimulationOptions{threads, false});
   sim.world().generic_step = variant == kGeneric;
   // past the first contacts with the sieve (a sieve's bed starts 1 mm above it)
-  const int warmup = scale >= 100 ? 20 : 300;
+  const int warmup = 300;  // the first steps from a loaded bed cost twice as much (every contact new)
   for (int k = 0; k < warmup; ++k) sim.step();
   double particle_steps = 0;
   for (auto _ : state) {
@@ -88,7 +88,7 @@ BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
     ->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
     ->Args({kFloor, 100, 1, kSpecialised})->Args({kFloor, 100, 2, kSpecialised})
-    ->UseRealTime()->Iterations(300);
+    ->UseRealTime()->Iterations(200);
 
 }  // namespace
 

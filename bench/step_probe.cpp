@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   std::string mesh = "floor", dump, cache_dir = ".", write_bed;
   int scale = 1, threads = 1, reps = 1;
   bool generic = false, frictionless = false;
-  double timed_s = 0.2;
+  double timed_s = 0.2, warmup_s = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
     auto next = [&]() -> std::string {
@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
     else if (k == "--scale") scale = std::stoi(next());
     else if (k == "--threads") threads = std::stoi(next());
     else if (k == "--timed-s") timed_s = std::stod(next());
+    else if (k == "--warmup-s") warmup_s = std::stod(next());  // untimed steps first (new contacts' start-up)
     else if (k == "--reps") reps = std::stoi(next());
     else if (k == "--dump") dump = next();
     else if (k == "--cache-dir") cache_dir = next();
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
     else if (k == "--frictionless") frictionless = true;  // friction_particle = friction_wall = 0
     else {
       std::fprintf(stderr,
-                   "usage: %s [--mesh floor|woven|plate|bead|none] [--scale K] [--threads N] [--timed-s T]\n"
+                   "usage: %s [--mesh floor|woven|plate|bead|none] [--scale K] [--threads N] [--timed-s T] [--warmup-s W]\n"
                    "          [--reps R] [--dump LIGGGHTS_DUMP] [--cache-dir DIR] [--write-bed FILE]\n"
                    "          [--generic] [--frictionless]\n", argv[0]);
       return k == "-h" || k == "--help" ? 0 : 2;
@@ -125,14 +126,17 @@ int main(int argc, char** argv) {
   }
   if (!write_bed.empty()) bench::write_bed(write_bed, bed);
   Scene scene = bench::bench_scene(kind, scale);
-  scene.particle = bed;
+  const std::size_t n_bed = bed.size();
+  scene.particle = std::move(bed);  // (one copy less in the peak RSS)
   if (frictionless) scene.contact.friction_particle = scene.contact.friction_wall = 0;
   for (int rep = 1; rep <= reps; ++rep) {
     Simulation sim(scene, SimulationOptions{threads, false});
     sim.world().generic_step = generic;
-    const bench::BedStats st = bench::bed_stats(sim);
+    const bench::BedStats st = bench::bed_stats(sim);  // the bed as it starts (the peers' SETTLED line)
+    while (sim.time_s() + 0.5 * scene.time.dt_s < warmup_s) sim.step();
     const auto steps = static_cast<std::uint64_t>(timed_s / scene.time.dt_s + 0.5);
     double particle_steps = 0;
+    const std::uint64_t builds0 = sim.world().state.neighbours.builds;
     CALLGRIND_START_INSTRUMENTATION;
     const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -148,10 +152,11 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peer=sievelab scene=%s n=%zu scale=%d threads=%d steps=%llu dt_s=%g wall_s=%.4f "
                 "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f contacts_per_particle=%.3f "
-                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g peak_rss_kib=%ld load1=%.2f run=%d\n",
-                mesh.c_str(), bed.size(), scale, sim.threads(), static_cast<unsigned long long>(steps),
+                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g list_builds=%llu peak_rss_kib=%ld load1=%.2f run=%d\n",
+                mesh.c_str(), n_bed, scale, sim.threads(), static_cast<unsigned long long>(steps),
                 scene.time.dt_s, wall, particle_steps / wall, steps * scene.time.dt_s / wall, st.mean_height_m,
-                st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu, ru.ru_maxrss, load1(), rep);
+                st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu,
+                static_cast<unsigned long long>(sim.world().state.neighbours.builds - builds0), ru.ru_maxrss, load1(), rep);
     std::fflush(stdout);
   }
   return 0;
