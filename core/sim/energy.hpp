@@ -43,7 +43,7 @@ void check_energy(const World& w);
 // A run whose |relative| passes kEnergyWarningFraction says so (a warning line and
 // "energy_warning" in summary.json): at that size the integration itself puts in or takes out
 // energy comparable to the effects one measures (the default scene at its dt keeps it near
-// 0.05%; see README "Choosing dt" for how it grows with dt).
+// 1e-4; docs/choosing_dt.md for how it falls with dt).
 inline constexpr double kEnergyWarningFraction = 0.02;
 struct EnergyBalance {
   double residual_j = 0;
