@@ -150,10 +150,12 @@ WorstImpact worst_impact(const World& w, double v_mps) {
   return worst;
 }
 
-// Scenes that run but whose diagnostics mean less than they seem: said, not refused.
+// Generated beds that run but whose diagnostics mean less than they seem: said, not refused.
+// (Explicit particles are classed by whether they fit an aperture, so these cannot arise.)
 void note_size_classes(World& w) {
   const Model& m = w.model;
   const Particles& p = w.state.particles;
+  if (!m.scene.particle.empty()) return;
   if (w.state.small_initial == 0)
     w.state.warnings.push_back("no small particles: the residue has no denominator and is written as 0");
   if (m.mesh.kind == MeshKind::floor || m.mesh.kind == MeshKind::none) return;
