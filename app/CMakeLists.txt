@@ -32,7 +32,15 @@ add_library(sievelab_app_lib STATIC
   converge_command.cpp
   export/stl_mesh.cpp
   export/liggghts_deck.cpp
-  info_commands.cpp)
+  info_commands.cpp
+  sweep_grid.cpp
+  sweep_aggregate.cpp
+  sweep_runner.cpp
+  sweep_command.cpp
+  report_snapshot.cpp
+  report_figures.cpp
+  report_html.cpp
+  report_command.cpp)
 target_include_directories(sievelab_app_lib PUBLIC ${PROJECT_SOURCE_DIR} ${SIEVELAB_TOMLPP_INCLUDE_DIR})
 target_link_libraries(sievelab_app_lib PUBLIC sievelab_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sievelab_app_lib

@@ -5,7 +5,9 @@
 #include "app/converge_command.hpp"
 #include "app/export/liggghts_deck.hpp"
 #include "app/info_commands.hpp"
+#include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/sweep_command.hpp"
 
 namespace {
 
@@ -70,6 +72,46 @@ int main(int argc, char** argv) {
   converge_cmd->add_flag("-q,--quiet", converge.quiet, "no progress output");
   converge_cmd->add_flag("--cpu-time", converge.plot_cpu_time, "plot CPU rather than wall time (a shared machine)");
 
+  SweepOptions sweep;  // app/sweep_command.hpp
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "run a grid of --vary values x --seeds as child runs into "
+                                                    "--out DIR/<point>/seed-<n>, then DIR/aggregate.csv");
+  sweep_cmd->add_option("scene", sweep.scene, "a scene file (TOML) or a preset name");
+  sweep_cmd->add_option("--vary", sweep.vary, "a grid axis: --vary section.key=V1,V2,... (repeatable)")
+      ->type_name("KEY=V1,V2")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep_cmd->add_option("--set", sweep.sets, "override a scene key at every point (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep_cmd->add_option("--seeds", sweep.seeds, "seeds per point: particles.seed, +1, ...")->default_val(1);
+  sweep_cmd->add_option("-j,--jobs", sweep.parallel, "runs at once (each on one thread)")->default_val(1);
+  sweep_cmd->add_option("--out", sweep.out_dir, "the sweep's folder");
+  sweep_cmd->add_option("--aggregate", sweep.aggregate_dir, "only (re)write DIR/aggregate.csv of a sweep whose runs "
+                                                            "ran elsewhere (after --emit-jobs)");
+  sweep_cmd->add_flag("--emit-jobs", sweep.emit_jobs, "write DIR/jobs.txt (GNU parallel) and DIR/slurm.sh instead of "
+                                                      "running");
+  sweep_cmd->add_flag("--force", sweep.force, "run every point again, also into a folder that is not a sweep's");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress output");
+
+  ReportOptions report;  // app/report_command.hpp
+  CLI::App* report_cmd = app.add_subcommand("report", "an HTML report (index.html + PNGs) of a sweep folder, a "
+                                                      "figure (fig6: its presets) or a preset");
+  report_cmd->add_option("source", report.source, "a sweep folder, a figure (fig6, fig7, ...) or a preset/scene")
+      ->required();
+  report_cmd->add_option("--out", report.out_dir, "the report's folder")->required();
+  report_cmd->add_option("--seeds", report.seeds, "seeds per preset (figure or preset)")->default_val(3);
+  report_cmd->add_option("-j,--jobs", report.parallel, "runs at once")->default_val(1);
+  report_cmd->add_option("--set", report.sets, "override a scene key of every run (figure or preset)")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  report_cmd->add_flag("--force", report.force, "run the presets again");
+  report_cmd->add_flag("-q,--quiet", report.quiet, "no progress output");
+
   CLI::App* presets_cmd = app.add_subcommand("presets", "list the preset scenes");
   CLI::App* keys_cmd = app.add_subcommand("keys", "list every scene key with its allowed range and default");
 
@@ -98,6 +140,8 @@ int main(int argc, char** argv) {
   if (run_cmd->parsed()) return run_command(run);
   if (check_cmd->parsed()) return check_command(check_scene, check_sets, check_print);
   if (converge_cmd->parsed()) return converge_command(converge);
+  if (sweep_cmd->parsed()) return sweep_command(sweep);
+  if (report_cmd->parsed()) return report_command(report);
   if (presets_cmd->parsed()) return presets_command();
   if (keys_cmd->parsed()) return keys_command();
   if (liggghts_cmd->parsed()) return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m);

@@ -133,6 +133,101 @@ installed_layout)
   expect 0 prefix/bin/sievelab check only_installed
   expect 0 prefix/bin/sievelab presets; mentions out.txt "only_installed"
   ;;
+sweep_grid)
+  # 2 points x 2 seeds of a tiny bed: a folder per point-seed, sweep.json, and an aggregate
+  # whose mean is the mean of the children's residue
+  expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw -q
+  for p in frequency_hz=20 frequency_hz=36; do
+    for n in 1 2; do [ -s "sw/$p/seed-$n/timeseries.csv" ] || fail "sw/$p/seed-$n/timeseries.csv missing"; done
+  done
+  mentions sw/sweep.json '"name": "frequency_hz=36"'
+  mentions sw/aggregate.csv "point,t_s,n,residue_mean,residue_std,blocked_fraction_mean,blocked_fraction_std"
+  # the last sample (t = 0.06 s) of point frequency_hz=20
+  r1=$(tail -1 "sw/frequency_hz=20/seed-1/timeseries.csv" | cut -d, -f2)
+  r2=$(tail -1 "sw/frequency_hz=20/seed-2/timeseries.csv" | cut -d, -f2)
+  agg=$(grep '^"frequency_hz=20"' sw/aggregate.csv | tail -1)
+  [ "$(echo "$agg" | cut -d, -f3)" = 2 ] || fail "n is not 2: $agg"
+  awk -v a="$r1" -v b="$r2" -v m="$(echo "$agg" | cut -d, -f4)" \
+    'BEGIN { d = (a + b) / 2 - m; exit !(d < 1e-12 && d > -1e-12) }' || fail "aggregate mean $agg is not ($r1 + $r2) / 2"
+  [ "$(grep -c '^"frequency_hz=36"' sw/aggregate.csv)" -eq 4 ] || fail "frequency_hz=36 does not have 4 samples"
+  # a second sweep into the same folder has nothing left to run
+  expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw
+  [ "$(grep -c 'done before' out.txt)" -eq 4 ] || fail "the second sweep ran again: $(cat out.txt)"
+  # a failed point does not stop the others; the sweep names it and exits with its status (3)
+  expect 3 "$bin" sweep tiny_sieve --vary time.dt_s=1e-5,1e-3 --out bad_dt -q
+  mentions err.txt "dt_s=1e-3/seed-1: failed (exit 3)"
+  [ -s "bad_dt/dt_s=1e-5/seed-1/summary.json" ] || fail "the good point did not run"
+  ;;
+sweep_emit_jobs)
+  expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw -q
+  expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 --out ej --emit-jobs
+  mentions out.txt "sievelab sweep --aggregate"
+  [ "$(lines ej/jobs.txt)" -eq 4 ] || fail "jobs.txt has $(lines ej/jobs.txt) lines, wanted 4"
+  mentions ej/slurm.sh "#SBATCH --array=0-3"
+  [ ! -e ej/frequency_hz=20/seed-1 ] || fail "--emit-jobs ran something"
+  bash ej/jobs.txt >jobs_out.txt 2>&1 || fail "jobs.txt failed: $(tail -3 jobs_out.txt)"
+  for p in frequency_hz=20 frequency_hz=36; do
+    for n in 1 2; do
+      cmp -s "sw/$p/seed-$n/timeseries.csv" "ej/$p/seed-$n/timeseries.csv" || fail "$p seed $n differs from the sweep's"
+    done
+  done
+  expect 0 "$bin" sweep --aggregate ej
+  cmp -s sw/aggregate.csv ej/aggregate.csv || fail "the aggregate of the emitted jobs differs from the sweep's"
+  # the Slurm script runs line TASK_ID + 1
+  rm -rf "ej/frequency_hz=36/seed-2"
+  SLURM_ARRAY_TASK_ID=3 bash ej/slurm.sh >slurm_out.txt 2>&1 || fail "slurm.sh failed: $(tail -3 slurm_out.txt)"
+  cmp -s "sw/frequency_hz=36/seed-2/timeseries.csv" "ej/frequency_hz=36/seed-2/timeseries.csv" || fail "slurm task 3"
+  ;;
+sweep_bad_input)
+  expect 2 "$bin" sweep tiny_sieve --vary vibration.frequncy_hz=20,36 --out bk
+  mentions err.txt "vibration.frequncy_hz: unknown key, did you mean vibration.frequency_hz?"
+  expect 2 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,-5 --out bk
+  mentions err.txt "vibration.frequency_hz"; mentions err.txt "out of range"
+  expect 2 "$bin" sweep tiny_sieve --vary mesh.kind=woven,cloth --out bk
+  mentions err.txt "mesh.kind"
+  expect 2 "$bin" sweep tiny_sieve --vary vibration.frequency_hz --out bk; mentions err.txt "KEY=V1,V2"
+  expect 2 "$bin" sweep tiny_sieve --vary particles.seed=1,2 --out bk; mentions err.txt "--seeds"
+  [ ! -e bk ] || fail "a refused sweep created its folder"
+  mkdir notes && echo mine >notes/a.txt
+  expect 2 "$bin" sweep tiny_sieve --out notes; mentions err.txt "not empty"
+  expect 2 "$bin" sweep --aggregate notes; mentions err.txt "no sweep.json"
+  ;;
+report_sweep)
+  if [ "$render" != render ]; then
+    expect 2 "$bin" report tiny_sieve --out rep; mentions err.txt "renderer"; [ ! -e rep ] || fail "rep created"
+  else
+    expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw -q \
+      --set output.particles=true
+    expect 0 "$bin" report sw --out rep
+    [ -s rep/index.html ] || fail "no rep/index.html"
+    mentions rep/index.html 'src="residue.png"'; mentions rep/index.html 'src="blocking.png"'
+    mentions rep/index.html 'src="frequency_hz=36_top.png"'; mentions rep/index.html "vibration.amplitude_m"
+    for png in $(grep -o 'src="[^"]*"' rep/index.html | sed 's/src="//; s/"$//'); do
+      [ -s "rep/$png" ] || fail "index.html shows $png, which does not exist"
+    done
+    [ "$(grep -o 'src="[^"]*png"' rep/index.html | wc -l)" -eq 6 ] || fail "wanted 6 pictures in index.html"
+    # a preset: run as a sweep into rep2/runs first (particles.csv of the first seed for the frames)
+    expect 0 "$bin" report tiny_sieve --seeds 2 -j 2 --out rep2 -q
+    [ -s rep2/runs/tiny_sieve/seed-2/summary.json ] || fail "report did not run the preset's seeds"
+    [ -s rep2/tiny_sieve_oblique.png ] || fail "no frame of the preset's bed"
+  fi
+  ;;
+sweep_interrupt)
+  # Ctrl-C: each running child gets one SIGINT and writes its partial outputs; nothing new starts
+  "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,28,36 --seeds 2 -j 2 --out si \
+    --set time.duration_s=2 >out.txt 2>err.txt &
+  pid=$!
+  for _ in $(seq 100); do [ -s "si/frequency_hz=20/seed-2/timeseries.csv" ] && break; sleep 0.1; done
+  sleep 0.3
+  kill -INT $pid
+  wait $pid; got=$?
+  [ "$got" -eq 130 ] || fail "exit $got after SIGINT, wanted 130; $(tail -3 err.txt)"
+  mentions err.txt "interrupted"
+  mentions "si/frequency_hz=20/seed-1/summary.json" '"partial": true'
+  [ ! -e "si/frequency_hz=36" ] || fail "a run started after the interrupt"
+  mentions si/sweep.json '"status": "not started"'
+  [ -e si/aggregate.csv ] || fail "no aggregate.csv after the interrupt"
+  ;;
 *) echo "unknown case $case_name"; exit 1 ;;
 esac
 [ $failures -eq 0 ] && echo "ok: $case_name" && exit 0

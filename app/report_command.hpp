@@ -1,0 +1,32 @@
+// `sievelab report SOURCE --out DIR [--seeds N] [-j N] [--set k=v]`: an HTML report, DIR/index.html
+// with its PNGs beside it (residue.png, blocking.png, <point>_oblique.png, <point>_top.png), and
+// copies of the sweep's aggregate.csv and sweep.json.
+// SOURCE is a sweep folder (it has sweep.json), a figure name (fig6: every preset fig6_*), or a
+// preset or scene file. A figure or preset is first run as a sweep over its presets x --seeds
+// into DIR/runs (the first seed with particles.csv, for the frames); a second report into the
+// same DIR runs only what is missing.
+// The report needs the off-screen renderer: a build without it refuses with exit 2 before
+// running anything (a report without its figures is not worth attaching).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sievelab {
+
+struct ReportOptions {
+  std::string source;
+  std::string out_dir;
+  int seeds = 3;
+  int parallel = 1;
+  std::vector<std::string> sets;
+  bool force = false;
+  bool quiet = false;
+};
+
+// The presets a figure name stands for: "fig6" -> fig6_woven_20hz, ...; a preset's own name
+// or an existing scene file -> itself; else empty.
+std::vector<std::string> report_scenes(const std::string& source);
+
+int report_command(const ReportOptions& options);
+
+}  // namespace sievelab
