@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/io/state_file.hpp"
 #include "core/sim/diagnostics.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/fnv.hpp"
 
 namespace sievelab {
 
@@ -15,21 +17,6 @@ constexpr double kSettleSpeedMps = 0.01;
 constexpr int kSettleCheckSteps = 200;
 constexpr double kSettleMaxS = 5.0;
 
-class Fnv {
- public:
-  void bytes(const void* data, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ c[i]) * 1099511628211ull;
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) { bytes(v.data(), v.size() * sizeof(T)); }
-  template <class T>
-  void value(const T& v) { bytes(&v, sizeof(T)); }
-  std::uint64_t get() const { return h_; }
-
- private:
-  std::uint64_t h_ = 1469598103934665603ull;
-};
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
@@ -159,11 +146,18 @@ std::uint64_t Simulation::state_hash() const {
   return h.get();
 }
 
+void Simulation::save_state(const std::filesystem::path& path, const std::string& scene_text) const {
+  write_state_file(*world_, path, scene_text);
+}
+void Simulation::load_state(const std::filesystem::path& path, const std::string& scene_text) {
+  read_state_file(*world_, path, scene_text);
+}
+
 std::vector<Simulation::ParticleRow> Simulation::particle_rows() const {
   const Particles& p = world_->state.particles;
   std::vector<ParticleRow> rows(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    rows[i] = {p.id[i], p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.radius[i]};
+    rows[i] = {p.id[i], p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.radius[i], p.size_class[i]};
   return rows;
 }
 

@@ -2,6 +2,7 @@
 // stepped with a fixed dt. The only object the faces (CLI, window, benchmarks) talk to.
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -107,10 +108,19 @@ class Simulation {
   Snapshot snapshot() const;                        // a copy for viewers
   std::uint64_t state_hash() const;                 // FNV-1a over the full state's bits
 
+  // The whole state to a file and back (core/io/state_file.hpp): a loaded state steps on bit
+  // for bit as if the run had never stopped. scene_text names the scene (the CLI passes the
+  // resolved scene as TOML); a file saved for another text is refused. load_state needs a
+  // Simulation built from the same scene and throws StateFileError (state unchanged then).
+  void save_state(const std::filesystem::path& path, const std::string& scene_text) const;
+  void load_state(const std::filesystem::path& path, const std::string& scene_text);
+
   // Per-particle state (ids, positions, velocities, angular velocities), for particles.csv
+  // and the VTK dumps
   struct ParticleRow {
     std::uint32_t id;
     double x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, wx_rps, wy_rps, wz_rps, radius_m;
+    SizeClass size_class = SizeClass::small;
   };
   std::vector<ParticleRow> particle_rows() const;
 

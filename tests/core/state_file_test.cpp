@@ -1,0 +1,153 @@
+// State files (core/io/state_file.hpp): saving, loading and stepping on gives bit for bit the
+// run that never stopped; damaged, cut or foreign files are refused and change nothing.
+#include "core/io/state_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "core/sim/simulation.hpp"
+#include "core/sim/world.hpp"
+
+namespace sievelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A woven bed with friction, small enough to settle in seconds; small spheres fall through it
+// within the first tenths of a second, so the saved state has removed particles.
+Scene woven_bed() {
+  Scene s;
+  s.name = "state";
+  s.mesh.kind = MeshKind::woven;
+  s.column.diameter_m = 0.08;
+  s.particles.small_count = 60;
+  s.particles.large_count = 120;
+  s.particles.seed = 7;
+  return s;
+}
+
+const char* kSceneText = "[mesh]\nkind = \"woven\"\n[vibration]\nfrequency_hz = 28.0\n";
+
+fs::path temp_file(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("sievelab_state_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::vector<char> bytes_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void write_bytes(const fs::path& path, const std::vector<char>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// The interrupted run's state at t1 and the uninterrupted run's hash and curve at t2.
+struct Reference {
+  fs::path state;
+  std::uint64_t hash_t2 = 0;
+  std::vector<Sample> samples_after_t1;
+  int sieved_at_t1 = 0;
+};
+
+constexpr double kT1 = 0.15, kT2 = 0.3, kEvery = 0.05;
+
+const Reference& reference() {
+  static const Reference ref = [] {
+    Reference r;
+    r.state = temp_file("woven.bin");
+    Simulation sim(woven_bed(), SimulationOptions{1, false});
+    sim.settle();
+    sim.sample();
+    for (double t = kEvery; t < kT1 + 1e-9; t += kEvery) { sim.run_until(t); sim.sample(); }
+    r.sieved_at_t1 = sim.world().state.small_sieved;
+    sim.save_state(r.state, kSceneText);
+    for (double t = kT1 + kEvery; t < kT2 + 1e-9; t += kEvery) { sim.run_until(t); r.samples_after_t1.push_back(sim.sample()); }
+    r.hash_t2 = sim.state_hash();
+    return r;
+  }();
+  return ref;
+}
+
+TEST(StateFile, LoadAndContinueIsBitwiseTheUninterruptedRun) {
+  const Reference& ref = reference();
+  ASSERT_GT(ref.sieved_at_t1, 0) << "the saved state should hold removed particles";
+  for (int threads : {1, 2}) {
+    Simulation sim(woven_bed(), SimulationOptions{threads, false});  // a fresh bed, never settled
+    sim.load_state(ref.state, kSceneText);
+    EXPECT_NEAR(sim.time_s(), kT1, 1e-9);
+    EXPECT_TRUE(sim.settled());
+    EXPECT_EQ(sim.world().state.small_sieved, ref.sieved_at_t1);
+    std::vector<Sample> samples;
+    for (double t = kT1 + kEvery; t < kT2 + 1e-9; t += kEvery) { sim.run_until(t); samples.push_back(sim.sample()); }
+    EXPECT_EQ(sim.state_hash(), ref.hash_t2) << threads << " thread(s)";
+    ASSERT_EQ(samples.size(), ref.samples_after_t1.size());
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      EXPECT_EQ(samples[k].residue, ref.samples_after_t1[k].residue);
+      EXPECT_EQ(samples[k].blocked_apertures, ref.samples_after_t1[k].blocked_apertures);
+      EXPECT_EQ(samples[k].rel_velocity_mps, ref.samples_after_t1[k].rel_velocity_mps);
+    }
+    // the curve before the save came with the state
+    EXPECT_EQ(sim.snapshot().curve.size(), 1 + static_cast<std::size_t>(kT1 / kEvery + 0.5) + samples.size());
+  }
+}
+
+// Every refusal leaves the simulation as it was and says what is wrong.
+void expect_refused(const fs::path& path, const std::string& scene_text, const std::string& says) {
+  Simulation sim(woven_bed(), SimulationOptions{1, false});
+  const std::uint64_t before = sim.state_hash();
+  try {
+    sim.load_state(path, scene_text);
+    ADD_FAILURE() << "loaded " << path << ", wanted a refusal mentioning '" << says << "'";
+  } catch (const StateFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(sim.state_hash(), before) << "a refused load changed the simulation";
+  EXPECT_FALSE(sim.settled());
+}
+
+TEST(StateFile, RefusesMissingTruncatedCorruptAndForeignFiles) {
+  const Reference& ref = reference();
+  const std::vector<char> good = bytes_of(ref.state);
+  ASSERT_GT(good.size(), 1000u);
+
+  expect_refused(temp_file("does_not_exist.bin"), kSceneText, "no state file");
+
+  for (std::size_t keep : {std::size_t{0}, std::size_t{20}, good.size() / 2, good.size() - 1}) {
+    const fs::path cut = temp_file("cut.bin");
+    write_bytes(cut, std::vector<char>(good.begin(), good.begin() + static_cast<long>(keep)));
+    expect_refused(cut, kSceneText, keep < 40 ? "not a sievelab state file" : "truncated");
+  }
+
+  std::vector<char> flipped = good;
+  flipped[flipped.size() / 2] ^= 0x10;
+  const fs::path bad = temp_file("flipped.bin");
+  write_bytes(bad, flipped);
+  expect_refused(bad, kSceneText, "checksum");
+
+  std::vector<char> version = good;
+  version[8] = 99;
+  write_bytes(bad, version);
+  expect_refused(bad, kSceneText, "format version 99");
+
+  // another scene text: the message names the line that differs, under its section
+  const std::string other = "[mesh]\nkind = \"woven\"\n[vibration]\nfrequency_hz = 36.0\n";
+  expect_refused(ref.state, other, "different scene");
+  expect_refused(ref.state, other, "[vibration] saved frequency_hz = 28.0, now frequency_hz = 36.0");
+}
+
+TEST(StateFile, SceneDifferencesNameSectionAndLine) {
+  EXPECT_EQ(scene_text_differences("a = 1\n", "a = 1\n"), "");
+  EXPECT_EQ(scene_text_differences("[time]\ndt_s = 1\n[mesh]\nkind = 1\n", "[time]\ndt_s = 2\n[mesh]\nkind = 3\n"),
+            "[time] saved dt_s = 1, now dt_s = 2; [mesh] saved kind = 1, now kind = 3");
+  EXPECT_EQ(scene_text_differences("x = 1\n", "x = 1\ny = 2\n"), "saved (nothing), now y = 2");
+}
+
+}  // namespace
+}  // namespace sievelab
