@@ -15,7 +15,7 @@ namespace sievelab {
 // Sizes that keep each PNG well under 200 KB.
 constexpr int kPlotWidthPx = 900, kPlotHeightPx = 560;
 constexpr int kObliqueWidthPx = 800, kObliqueHeightPx = 450;
-constexpr int kTopSizePx = 400;
+constexpr int kTopSizePx = 360;
 
 bool report_can_render() {
 #if defined(SIEVELAB_HAVE_RENDER)

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/number_format.hpp"
 
 namespace sievelab {
 
@@ -51,8 +50,8 @@ std::string results_table(const ReportData& d) {
     if (t < t_end - 1e-9) times.push_back(t);
   times.push_back(t_end);
   std::string h = "<table><tr><th>point</th><th>seeds</th>";
-  for (double t : times) h += "<th>R(" + format_number(t) + " s)</th>";
-  h += "<th>B(" + format_number(t_end) + " s)</th></tr>\n";
+  for (double t : times) h += "<th>R(" + num(t) + " s)</th>";
+  h += "<th>B(" + num(t_end) + " s)</th></tr>\n";
   for (const PointCurve& c : d.curves) {
     h += "<tr>" + td(c.point);
     const AggregateRow* last = c.rows.empty() ? nullptr : &c.rows.back();
@@ -148,7 +147,10 @@ std::string report_html(const ReportData& d) {
   if (!d.residue_png.empty()) h += figure(d.residue_png, "Residue R(t): seed mean (line) and ± 1 s.d. (band)");
   h += "<h2>Blocked apertures against time</h2>\n";
   if (!d.blocking_png.empty())
-    h += figure(d.blocking_png, "Blocked apertures B(t) in % of the countable ones: seed mean and ± 1 s.d.");
+    h += figure(d.blocking_png, "Blocked apertures B(t) in % of the countable ones: seed mean and ± 1 s.d. B is "
+                                "sampled instantaneously every output.every_s, whatever the phase of the vibration; "
+                                "where the bed lifts off each cycle it swings from sample to sample, so compare its "
+                                "envelope or a cycle mean with the paper's Fig. 13.");
   h += "<h2>Residue per point</h2>\n" + results_table(d);
 
   h += "<h2>Bed and blocking map at the end</h2>\n";
