@@ -28,6 +28,9 @@ add_library(sievelab_app_lib STATIC
   progress.cpp
   frame_hook.cpp
   run_command.cpp
+  run_resume.cpp
+  vtk_geometry.cpp
+  vtk_writer.cpp
   converge_study.cpp
   converge_command.cpp
   export/stl_mesh.cpp

@@ -27,9 +27,10 @@ class Line {
 
 }  // namespace
 
-CsvFile::CsvFile(const std::filesystem::path& path, const std::string& header)
-    : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
+CsvFile::CsvFile(const std::filesystem::path& path, const std::string& header, bool append)
+    : path_(path), out_(path, std::ios::binary | (append ? std::ios::app : std::ios::trunc)) {
   if (!out_) throw std::runtime_error("cannot create " + path.string());
+  if (append) return;
   add_line(header);
   flush();
 }

@@ -13,9 +13,10 @@
 namespace sievelab {
 
 // One CSV file: the header at open, then whole lines; throws std::runtime_error on I/O failure.
+// append: continue an existing file (a resumed run, app/run_state.hpp), no header written.
 class CsvFile {
  public:
-  CsvFile(const std::filesystem::path& path, const std::string& header);
+  CsvFile(const std::filesystem::path& path, const std::string& header, bool append = false);
   void add_line(const std::string& line);  // without the newline
   void flush();                            // after each sample
   const std::filesystem::path& path() const { return path_; }

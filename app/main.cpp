@@ -49,6 +49,18 @@ int main(int argc, char** argv) {
   pictures->add_option("--view", run.frames.view, "camera: oblique, top or side")->default_val("oblique");
   pictures->add_option("--video", run.frames.video_file, "also encode the frames into this mp4 (needs ffmpeg; "
                                                          "frames default to OUT/frames)");
+  auto* stop_go = run_cmd->add_option_group("resume", "stop and continue a run (OUT/state.bin, written at the end, "
+                                                     "on Ctrl-C and at each checkpoint)");
+  stop_go->add_flag("--resume", run.resume, "continue the run in --out from its state.bin to time.duration_s, "
+                                            "appending to its files; give the same scene and --set as before");
+  stop_go->add_option("--checkpoint-every", run.checkpoint_every_s, "also write OUT/state.bin every S simulated "
+                                                                     "seconds")
+      ->check(CLI::PositiveNumber);
+  auto* paraview = run_cmd->add_option_group("paraview", "VTK dumps for ParaView");
+  paraview->add_option("--vtk", run.vtk_dir, "write particles_*.vtu, sieve_*.vtu (the moving mesh) and "
+                                             "sievelab.pvd (open it, press play) into this folder");
+  paraview->add_option("--vtk-every", run.vtk_every_s, "simulated seconds between VTK dumps (default: output.every_s)")
+      ->check(CLI::PositiveNumber);
 
   std::string check_scene;
   std::vector<std::string> check_sets;

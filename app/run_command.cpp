@@ -5,13 +5,17 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "app/csv_outputs.hpp"
 #include "app/presets.hpp"
 #include "app/progress.hpp"
+#include "app/run_resume.hpp"
 #include "app/scene_file.hpp"
 #include "app/summary_json.hpp"
+#include "app/vtk_writer.hpp"
+#include "core/io/state_file.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -22,7 +26,8 @@ using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string>& run_output_files() {
   static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "apertures.csv", "particles.csv",
-                                              "summary.json", "residue.png", "blocking.png", "rel_velocity.png"};
+                                              "summary.json", "residue.png", "blocking.png", "rel_velocity.png",
+                                              kStateFileName};
   return files;
 }
 
@@ -78,9 +83,11 @@ void prepare_out_dir(const fs::path& dir) {
 // The CSV files of a run, written sample by sample.
 class RunOutputs {
  public:
-  RunOutputs(const fs::path& dir, bool particles)
-      : timeseries_(dir / "timeseries.csv", kTimeseriesHeader), blocking_(dir / "blocking.csv", kBlockingHeader) {
-    if (particles) particles_.emplace(dir / "particles.csv", kParticlesHeader);
+  // append: continue the files of a resumed run (cut back to its state's time by the caller)
+  RunOutputs(const fs::path& dir, bool particles, bool append)
+      : timeseries_(dir / "timeseries.csv", kTimeseriesHeader, append),
+        blocking_(dir / "blocking.csv", kBlockingHeader, append) {
+    if (particles) particles_.emplace(dir / "particles.csv", kParticlesHeader, append && fs::exists(dir / "particles.csv"));
   }
 
   Sample record(Simulation& sim) {  // sample() updates the blocking map first
@@ -115,11 +122,21 @@ void note_stop(RunSummary& summary, const StabilityError& e) {
   summary.stopped_particle = e.particle_id();
 }
 
+// What the loop writes besides the CSV files; any may be absent.
+struct LoopOutputs {
+  RunOutputs& csv;
+  FrameSink* frames = nullptr;
+  VtkSeries* vtk = nullptr;
+  Schedule* checkpoints = nullptr;
+  std::function<void()> save_state;  // OUT/state.bin now
+};
+
 // Vibrates to duration_s, sampling every every_s: at the first step at or past k * every_s
-// (within half a step, so that a dt dividing every_s samples exactly on the grid).
-// Returns false when interrupted (Ctrl-C). Throws StabilityError.
-bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink* frames, RunSummary& summary,
-             ProgressReporter& progress) {
+// (within half a step, so that a dt dividing every_s samples exactly on the grid). A resumed
+// run has its samples up to now already on disk. Returns false when interrupted (Ctrl-C).
+// Throws StabilityError.
+bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& summary, ProgressReporter& progress,
+             bool resumed) {
   const double dt_s = sim.time_step().dt_s;
   const double every_s = scene.output.every_s;
   const double end_s = scene.time.duration_s - 0.5 * dt_s;
@@ -128,16 +145,22 @@ bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink
   progress.start();
   const auto account = [&] {
     summary.steps = sim.step_count() - first_step;
+    summary.total_steps = sim.step_count();
     summary.sim_time_s = sim.time_s();
     summary.step_wall_time_s = seconds_since(step_start);
   };
   const auto record = [&] {
-    summary.final_sample = outputs.record(sim);
+    summary.final_sample = out.csv.record(sim);
     ++summary.samples;
   };
-  record();  // t = 0
-  if (frames) frames->after_step(sim);
-  std::uint64_t next_sample = 1;
+  const auto pictures = [&] {  // after the sample: a frame shows this step's blocking map
+    if (out.frames) out.frames->after_step(sim);
+    if (out.vtk) out.vtk->after_step(sim);
+  };
+  if (!resumed) record();  // t = 0
+  pictures();
+  // the next sample after now (for a resumed run, the loop's own rule from its last sample)
+  std::uint64_t next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
   bool recorded_last = true;
   try {
     while (sim.time_s() < end_s) {
@@ -152,7 +175,8 @@ bool vibrate(Simulation& sim, const Scene& scene, RunOutputs& outputs, FrameSink
         recorded_last = true;
         next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
       }
-      if (frames) frames->after_step(sim);  // after the sample: the frame shows this step's blocking map
+      pictures();
+      if (out.checkpoints && out.checkpoints->due(sim.time_s())) out.save_state();
       progress.update(sim.time_s(), sim.step_count() - first_step);
     }
   } catch (const StabilityError&) {
@@ -186,6 +210,27 @@ void fill_from_simulation(RunSummary& summary, const Simulation& sim) {
   summary.warnings = sim.warnings();
 }
 
+std::string hex_hash(std::uint64_t h) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// Flags that cannot go together with --resume, or are out of range; throws UsageError.
+void check_run_flags(const RunOptions& o) {
+  if (o.checkpoint_every_s < 0) throw UsageError("--checkpoint-every must be a positive number of simulated seconds");
+  if (o.vtk_every_s < 0) throw UsageError("--vtk-every must be a positive number of simulated seconds");
+  if (!o.resume) return;
+  if (o.force) throw UsageError("--resume continues the run in --out; --force would replace it (use one of them)");
+  if (o.frames.requested())
+    throw UsageError("--resume does not continue PNG frames or a video (--frames, --video); --vtk dumps it does");
+}
+
+// A resumed run's files cut back to the state's time (rows after it are computed again).
+void cut_outputs_to(const fs::path& dir, double t_s) {
+  for (const char* name : {"timeseries.csv", "blocking.csv", "particles.csv"}) drop_rows_after(dir / name, t_s);
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -195,12 +240,15 @@ int run_command(const RunOptions& options) {
   try {
     loaded = load_scene_file(resolve_scene_argument(options.scene), options.sets);
     check_frame_options(options.frames);
-    check_out_dir(options.out_dir, options.force);
+    check_run_flags(options);
+    if (options.resume) check_resumable(options.out_dir);
+    else check_out_dir(options.out_dir, options.force);
   } catch (const std::exception& e) {  // SceneFileError, UsageError
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     return kExitBadInput;
   }
   const fs::path dir = options.out_dir;
+  const std::string identity = scene_identity(loaded.scene);
   RunSummary summary;
   fill_from_scene(summary, loaded, options);
   const auto finish = [&](int status) {
@@ -225,12 +273,29 @@ int run_command(const RunOptions& options) {
     return kExitBadInput;
   } catch (const StabilityError& e) {  // dt above the critical step
     std::fprintf(stderr, "sievelab run: %s\n", stop_text(e).c_str());
+    if (options.resume) return kExitStability;  // the stopped run's files stay as they are
     note_stop(summary, e);
     std::error_code ec;
     fs::create_directories(dir, ec);
     return finish(kExitStability);
   }
+  if (options.resume) {
+    try {  // a refused state changes no file of the run
+      sim->load_state(dir / kStateFileName, identity);
+    } catch (const StateFileError& e) {
+      std::fprintf(stderr, "sievelab run: cannot resume: %s; the files in %s are unchanged\n", e.what(),
+                   dir.string().c_str());
+      return kExitBadInput;
+    }
+    summary.resumed_from_t_s = sim->time_s();
+    if (sim->time_s() >= loaded.scene.time.duration_s - 0.5 * sim->time_step().dt_s) {
+      std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue\n", dir.string().c_str(),
+                  short_number(sim->time_s()).c_str());
+      return kExitOk;
+    }
+  }
   fill_from_simulation(summary, *sim);
+  std::unique_ptr<VtkSeries> vtk;
   try {
     frames = make_frame_sink(options.frames, loaded.scene.output.every_s, options.out_dir);
   } catch (const UsageError& e) {  // e.g. no GL context could be made
@@ -243,20 +308,40 @@ int run_command(const RunOptions& options) {
   const TimeStepReport& ts = sim->time_step();
   progress.message("sievelab run: " + loaded.scene.name + " (" + loaded.source + "), dt " + short_number(ts.dt_s) +
                    " s (critical " + short_number(ts.critical_s) + " s), " + std::to_string(sim->particle_count()) +
-                   " particles, " + std::to_string(sim->threads()) + " thread(s) -> " + dir.string());
+                   " particles, " + std::to_string(sim->threads()) + " thread(s) -> " + dir.string() +
+                   (options.resume ? " (resumed at t = " + short_number(sim->time_s()) + " s)" : ""));
+  const auto save_state = [&] {
+    sim->save_state(dir / kStateFileName, identity);
+    summary.state_saved = true;
+  };
+  const auto account_state = [&] {  // the summary's record of the state it ends with
+    summary.state_hash = hex_hash(sim->state_hash());
+    summary.samples = sim->snapshot().curve.size();
+  };
   InterruptGuard interrupt_guard;
   try {
-    prepare_out_dir(dir);
-    RunOutputs outputs(dir, loaded.scene.output.particles);
-    const auto settle_start = Clock::now();
-    sim->settle();
-    summary.settle_wall_time_s = seconds_since(settle_start);
-    write_apertures(dir / "apertures.csv", sim->apertures());
-    const bool complete = vibrate(*sim, loaded.scene, outputs, frames.get(), summary, progress);
+    if (options.resume) cut_outputs_to(dir, sim->time_s());
+    else prepare_out_dir(dir);
+    RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
+    if (!options.resume) {
+      const auto settle_start = Clock::now();
+      sim->settle();
+      summary.settle_wall_time_s = seconds_since(settle_start);
+      write_apertures(dir / "apertures.csv", sim->apertures());
+    }
+    if (!options.vtk_dir.empty())
+      vtk = std::make_unique<VtkSeries>(options.vtk_dir, options.vtk_every_s > 0 ? options.vtk_every_s : loaded.scene.output.every_s,
+                                        sieve_drawing_of(*sim), options.resume ? sim->time_s() : -1.0);
+    Schedule checkpoints(options.checkpoint_every_s, ts.dt_s, sim->time_s());
+    LoopOutputs loop{outputs, frames.get(), vtk.get(), &checkpoints, save_state};
+    const bool complete = vibrate(*sim, loaded.scene, loop, summary, progress, options.resume);
+    save_state();  // at the end and on Ctrl-C: a complete or interrupted run can continue
+    account_state();
     if (frames) {
       frames->finish();
       summary.frames_written = frames->frames_written();
     }
+    if (vtk) summary.vtk_dumps = vtk->dumps();
     summary.energy = sim->energy();
     {
       char legend[160];
@@ -271,7 +356,7 @@ int run_command(const RunOptions& options) {
       summary.partial = true;
       summary.stopped = "interrupted";
       progress.message("sievelab run: interrupted at t = " + short_number(sim->time_s()) +
-                       " s; the outputs so far are in " + dir.string());
+                       " s; the outputs so far are in " + dir.string() + " (continue with --resume)");
       return finish(kExitInterrupted);
     }
   } catch (const StabilityError& e) {

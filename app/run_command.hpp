@@ -1,5 +1,5 @@
 // `sievelab run`: load a scene, settle the bed, vibrate for time.duration_s and write the
-// outputs of DESIGN.md into --out DIR as the run goes.
+// outputs of DESIGN.md into --out DIR as the run goes; or continue a stopped run (--resume).
 #pragma once
 #include <string>
 #include <vector>
@@ -23,6 +23,12 @@ struct RunOptions {
   bool quiet = false;                // no progress output
   std::string out_dir;
   FrameOptions frames;
+  // app/run_resume.hpp: continue the run in out_dir from its state.bin; save it every S too
+  bool resume = false;
+  double checkpoint_every_s = 0;     // simulated seconds; 0: only at the end and on Ctrl-C
+  // app/vtk_writer.hpp: ParaView dumps every vtk_every_s (0: output.every_s)
+  std::string vtk_dir;
+  double vtk_every_s = 0;
 };
 
 // The files a run writes into its folder (--force replaces exactly these).

@@ -68,6 +68,11 @@ std::string summary_json_text(const RunSummary& s) {
   j["real_time_factor"] = s.real_time_factor();
   j["samples"] = s.samples;
   j["frames_written"] = or_null(s.frames_written);
+  j["vtk_dumps"] = or_null(s.vtk_dumps);
+  j["state_hash"] = s.state_hash.empty() ? ordered_json(nullptr) : ordered_json(s.state_hash);
+  j["total_steps"] = s.total_steps;
+  j["resumed_from_t_s"] = or_null(s.resumed_from_t_s);
+  j["state_file"] = s.state_saved ? ordered_json("state.bin") : ordered_json(nullptr);
   j["final_residue"] = s.final_sample ? ordered_json(s.final_sample->residue) : ordered_json(nullptr);
   j["final_sample"] = s.final_sample ? sample_json(*s.final_sample) : ordered_json(nullptr);
   j["energy"] = s.energy ? energy_json(*s.energy) : ordered_json(nullptr);

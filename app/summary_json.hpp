@@ -27,6 +27,13 @@ struct RunSummary {
   double sim_time_s = 0;                // simulated time reached
   std::uint64_t samples = 0;
   std::optional<int> frames_written;    // with --frames / --video
+  std::optional<int> vtk_dumps;         // with --vtk
+  // the simulation's state at the end (Simulation::state_hash, 16 hex digits): equal for a
+  // resumed run and the run that never stopped
+  std::string state_hash;
+  std::uint64_t total_steps = 0;        // of vibration since t = 0, over every resumed part
+  std::optional<double> resumed_from_t_s;  // --resume: where this part started
+  bool state_saved = false;             // OUT/state.bin holds the state at sim_time_s
   std::optional<Sample> final_sample;
   std::optional<TimeStepReport> time_step;
   std::optional<EnergyLedger> energy;

@@ -15,7 +15,7 @@ done
 SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
 pkgs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-      libgtest-dev libgmock-dev libbenchmark-dev
+      libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
       libstb-dev libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 zlib1g-dev fonts-dejavu-core ffmpeg)
 if [ "$headless" = 0 ]; then
   pkgs+=(libglfw3-dev libimgui-dev xvfb xauth)

@@ -2,7 +2,7 @@
 # overwrite, Ctrl-C. Each case of cli_test.sh is one ctest test.
 if(TARGET sievelab)
   set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags
-      installed_layout sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep)
+      installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep)
   foreach(case IN LISTS cases)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>
@@ -23,4 +23,12 @@ if(TARGET scene_parser_fuzz)
                    ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/assets/scenes
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds)
   set_tests_properties(fuzz.scene_parser PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
+# The VTK dumps are read back by libxml2 when it is installed (libxml2-dev); the tests that
+# need it are left out of the build otherwise.
+find_package(LibXml2 QUIET)
+if(LibXml2_FOUND AND TARGET app_tests)
+  target_link_libraries(app_tests PRIVATE LibXml2::LibXml2)
+  target_compile_definitions(app_tests PRIVATE SIEVELAB_HAVE_LIBXML2)
 endif()

@@ -112,6 +112,55 @@ interrupt)
   # every line whole: 7 fields
   awk -F, 'NF != 7 { bad = 1 } END { exit bad }' o/timeseries.csv || fail "a timeseries line is cut"
   ;;
+resume)
+  # Ctrl-C in the middle, then --resume (on 2 threads): the same files and state hash as the
+  # run that never stopped (1 thread); a kill -9 after a checkpoint resumes from it as well.
+  # Refused resumes (another scene, no state, a damaged state) leave every file as it was.
+  sc="$scenes/resume_bed.toml"
+  expect 0 "$bin" run "$sc" --out whole --threads 1 --quiet --vtk whole/vtk
+  hash() { grep -o '"state_hash": "[0-9a-f]*"' "$1"; }
+  # poll: at most 20 s until a tenth of the run's samples are on disk
+  wait_rows() { for _ in $(seq 1 2000); do [ -f "$1" ] && [ "$(lines "$1")" -ge "$2" ] && return; sleep 0.01; done; }
+  "$bin" run "$sc" --out part --threads 1 --vtk part/vtk >out.txt 2>err.txt &
+  pid=$!
+  wait_rows part/timeseries.csv 8
+  kill -INT $pid
+  wait $pid
+  status=$?
+  [ $status -eq 130 ] || fail "interrupted run exited $status, wanted 130 (finished before the Ctrl-C?)"
+  mentions part/summary.json '"partial": true'
+  [ -s part/state.bin ] || fail "no part/state.bin after Ctrl-C"
+  cp -r part kept
+  expect 2 "$bin" run "$sc" --out part --resume --set vibration.frequency_hz=30
+  mentions err.txt "different scene"; mentions err.txt "saved frequency_hz = 28.0, now frequency_hz = 30.0"
+  diff -r part kept >/dev/null || fail "a refused resume (other scene) changed the files"
+  cp -r part damaged && head -c 5000 part/state.bin >damaged/state.bin && cp -r damaged damaged_kept
+  expect 2 "$bin" run "$sc" --out damaged --resume; mentions err.txt "truncated"
+  diff -r damaged damaged_kept >/dev/null || fail "a refused resume (truncated state) changed the files"
+  mkdir -p nothing && cp part/timeseries.csv nothing/
+  expect 2 "$bin" run "$sc" --out nothing --resume; mentions err.txt "state.bin does not exist"
+  expect 2 "$bin" run "$sc" --out part --resume --force; mentions err.txt "--force"
+  expect 0 "$bin" run "$sc" --out part --resume --threads 2 --quiet --vtk part/vtk
+  mentions part/summary.json '"partial": false'
+  mentions part/summary.json '"resumed_from_t_s": 0.'
+  [ "$(hash part/summary.json)" = "$(hash whole/summary.json)" ] || fail "state hash $(hash part/summary.json), uninterrupted $(hash whole/summary.json)"
+  for f in timeseries.csv blocking.csv particles.csv apertures.csv vtk/sievelab.pvd; do
+    cmp -s "whole/$f" "part/$f" || fail "resumed $f differs from the uninterrupted run's"
+  done
+  diff -r whole/vtk part/vtk >/dev/null || fail "resumed VTK dumps differ from the uninterrupted run's"
+  # a crash (kill -9) after a checkpoint: the rows after it are cut and computed again
+  "$bin" run "$sc" --out crash --threads 1 --checkpoint-every 0.05 --quiet >out.txt 2>err.txt &
+  pid=$!
+  wait_rows crash/timeseries.csv 25
+  kill -KILL $pid
+  wait $pid
+  [ -s crash/state.bin ] || fail "no checkpoint in crash/state.bin"
+  expect 0 "$bin" run "$sc" --out crash --resume --threads 1 --quiet
+  [ "$(hash crash/summary.json)" = "$(hash whole/summary.json)" ] || fail "after a crash: state hash differs"
+  cmp -s whole/timeseries.csv crash/timeseries.csv || fail "after a crash: timeseries.csv differs"
+  cmp -s whole/particles.csv crash/particles.csv || fail "after a crash: particles.csv differs"
+  expect 0 "$bin" run "$sc" --out crash --resume; mentions out.txt "complete"
+  ;;
 frames_flags)
   if [ "$render" = norender ]; then
     expect 2 "$bin" run "$scenes/drop.toml" --out o --frames f; mentions err.txt "renderer"

@@ -1,0 +1,37 @@
+// A run that stops and continues: OUT/state.bin (core/io/state_file.hpp) is written at the end
+// of a run, on Ctrl-C and every --checkpoint-every simulated seconds; `sievelab run SCENE --out
+// OUT --resume` loads it and continues to time.duration_s, appending to the CSV files so that
+// they end as the uninterrupted run's. The scene (with its --set overrides) must be the one the
+// state was saved for: the resolved scene's TOML is the state's identity.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "core/model/scene.hpp"
+
+namespace sievelab {
+
+inline constexpr const char* kStateFileName = "state.bin";
+
+// The text a state file is saved with and checked against: every key of the resolved scene.
+std::string scene_identity(const Scene& scene);
+
+// Throws UsageError (exit 2) when dir holds no run to resume: no state file or no timeseries.csv.
+void check_resumable(const std::filesystem::path& dir);
+
+// Keeps a CSV file's header and the rows whose first field (t_s) is at most t_s: the rows a
+// run wrote after its last saved state are computed again. Written to a temporary file and
+// renamed. A file that does not exist is left alone. Throws std::runtime_error.
+void drop_rows_after(const std::filesystem::path& csv, double t_s);
+
+// Due times of a periodic action on the run's clock: every_s <= 0 never.
+class Schedule {
+ public:
+  Schedule(double every_s, double dt_s, double now_s);
+  bool due(double t_s);  // true once per interval, at the first step at or past it
+ private:
+  double every_s_, half_dt_s_;
+  double next_s_;
+};
+
+}  // namespace sievelab
