@@ -64,7 +64,8 @@ std::vector<SweepPoint> expand_grid(const std::string& scene, const std::vector<
     for (const SweepPoint& p : points)
       for (const std::string& value : axis.values) {
         SweepPoint q = p;
-        q.name += (q.name.empty() ? "" : ",") + folder_safe(label + "=" + value);
+        if (!q.name.empty()) q.name += ',';
+        q.name += folder_safe(label + "=" + value);
         q.sets.push_back(axis.key + "=" + value);
         next.push_back(std::move(q));
       }
@@ -112,7 +113,10 @@ std::string shell_quote(const std::string& word) {
 
 std::string shell_command(const std::vector<std::string>& argv) {
   std::string out;
-  for (const std::string& w : argv) out += (out.empty() ? "" : " ") + shell_quote(w);
+  for (const std::string& w : argv) {
+    if (!out.empty()) out += ' ';
+    out += shell_quote(w);
+  }
   return out;
 }
 
