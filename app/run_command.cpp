@@ -289,8 +289,8 @@ int run_command(const RunOptions& options) {
     }
     summary.resumed_from_t_s = sim->time_s();
     if (sim->time_s() >= loaded.scene.time.duration_s - 0.5 * sim->time_step().dt_s) {
-      std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue\n", dir.string().c_str(),
-                  short_number(sim->time_s()).c_str());
+      std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue (a longer "
+                  "--set time.duration_s goes on from there)\n", dir.string().c_str(), short_number(sim->time_s()).c_str());
       return kExitOk;
     }
   }

@@ -13,7 +13,13 @@ namespace sievelab {
 
 namespace fs = std::filesystem;
 
-std::string scene_identity(const Scene& scene) { return scene_to_toml(scene); }
+std::string scene_identity(const Scene& scene) {
+  // time.duration_s only says where to stop, nothing of the physics: a resumed run may go on
+  // past its first end (--set time.duration_s=...)
+  Scene physics = scene;
+  physics.time.duration_s = TimeSection{}.duration_s;
+  return scene_to_toml(physics);
+}
 
 void check_resumable(const fs::path& dir) {
   std::error_code ec;

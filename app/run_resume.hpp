@@ -2,7 +2,7 @@
 // of a run, on Ctrl-C and every --checkpoint-every simulated seconds; `sievelab run SCENE --out
 // OUT --resume` loads it and continues to time.duration_s, appending to the CSV files so that
 // they end as the uninterrupted run's. The scene (with its --set overrides) must be the one the
-// state was saved for: the resolved scene's TOML is the state's identity.
+// state was saved for: the resolved scene's TOML is the state's identity (scene_identity).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -13,7 +13,10 @@ namespace sievelab {
 
 inline constexpr const char* kStateFileName = "state.bin";
 
-// The text a state file is saved with and checked against: every key of the resolved scene.
+// The text a state file is saved with and checked against: every key of the resolved scene but
+// time.duration_s, so that a finished run can be continued further with a longer duration
+// (its files then equal a longer uninterrupted run's when the first duration is a multiple of
+// output.every_s; otherwise they hold one more sample, at the first end).
 std::string scene_identity(const Scene& scene);
 
 // Throws UsageError (exit 2) when dir holds no run to resume: no state file or no timeseries.csv.

@@ -160,6 +160,11 @@ resume)
   cmp -s whole/timeseries.csv crash/timeseries.csv || fail "after a crash: timeseries.csv differs"
   cmp -s whole/particles.csv crash/particles.csv || fail "after a crash: particles.csv differs"
   expect 0 "$bin" run "$sc" --out crash --resume; mentions out.txt "complete"
+  # a finished run goes on with a longer duration, as if it had been asked for at once
+  expect 0 "$bin" run "$sc" --out longer --threads 1 --quiet --set time.duration_s=0.4
+  expect 0 "$bin" run "$sc" --out crash --resume --quiet --set time.duration_s=0.4
+  [ "$(hash crash/summary.json)" = "$(hash longer/summary.json)" ] || fail "extended run: state hash differs"
+  cmp -s longer/timeseries.csv crash/timeseries.csv || fail "extended run: timeseries.csv differs"
   ;;
 frames_flags)
   if [ "$render" = norender ]; then

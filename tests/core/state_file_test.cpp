@@ -98,6 +98,27 @@ TEST(StateFile, LoadAndContinueIsBitwiseTheUninterruptedRun) {
   }
 }
 
+// The paper's default bed (844 spheres on the woven mesh, friction 0.5 / 0.4663): settling it
+// takes most of this test's ~15 s.
+TEST(StateFile, DefaultWovenBedContinuesBitwiseOnTwoThreads) {
+  const Scene scene;  // every key at its DESIGN.md default
+  const fs::path path = temp_file("default.bin");
+  Simulation run(scene, SimulationOptions{1, false});
+  run.settle();
+  run.run_until(0.05);
+  run.save_state(path, kSceneText);
+  const std::uint64_t saved_step = run.step_count();
+  const int saved_particles = run.particle_count();
+  run.run_until(0.1);
+  Simulation resumed(scene, SimulationOptions{2, false});
+  resumed.load_state(path, kSceneText);
+  EXPECT_EQ(resumed.step_count(), saved_step);
+  EXPECT_EQ(resumed.particle_count(), saved_particles);
+  resumed.run_until(0.1);
+  EXPECT_EQ(resumed.state_hash(), run.state_hash());
+  EXPECT_EQ(resumed.energy().residual_j(), run.energy().residual_j());
+}
+
 // Every refusal leaves the simulation as it was and says what is wrong.
 void expect_refused(const fs::path& path, const std::string& scene_text, const std::string& says) {
   Simulation sim(woven_bed(), SimulationOptions{1, false});
