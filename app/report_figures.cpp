@@ -30,33 +30,40 @@ bool report_can_render() {
 bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantity, const std::string& title,
                      const std::string& path, std::string* error) {
   const bool blocked = quantity == BandQuantity::blocked_percent;
+  // The means drawn as `run` draws its curves (render/plot_presets.hpp), then a band behind each.
+  std::vector<RunCurve> means;
+  for (const PointCurve& c : curves) {
+    RunCurve run{c.point, {}, false};
+    for (const AggregateRow& r : c.rows) {
+      Sample s;
+      s.t_s = r.t_s;
+      s.residue = r.residue.mean;
+      s.blocked_fraction = r.blocked_fraction.mean;
+      run.samples.push_back(s);
+    }
+    means.push_back(std::move(run));
+  }
+  const PlotSpec preset = blocked ? blocking_time_plot(means, title) : residue_time_plot(means, title);
+  PlotSpec spec = preset;
+  spec.y_label += ", seed mean +- s.d.";
+  spec.series.clear();
   const double scale = blocked ? 100.0 : 1.0;
-  PlotSpec spec;
-  spec.title = title;
-  spec.x_label = "time t (s)";
-  spec.y_label = blocked ? "blocked apertures B (%), mean +- s.d. over seeds" : "residue R, mean +- s.d. over seeds";
-  spec.y.automatic = false;
-  spec.y.min = 0;
-  spec.y.max = blocked ? 100 : 1;
   for (std::size_t k = 0; k < curves.size(); ++k) {
-    const PlotColour colour = series_colour(static_cast<int>(k));
-    PlotSeries mean{curves[k].point, {}, {}, colour};
-    PlotColour light = colour;
+    PlotColour light = preset.series[k].colour;
     light.a = 0.28f;
-    // The band as one vertical stroke per sample (a polyline broken by NaN): the plot layout
-    // has lines and no filled areas, and at 2 s / 0.01 s the strokes close up into a band.
+    // One vertical stroke per sample (a polyline broken by NaN): the plot layout has lines and
+    // no filled areas, and at 2 s / 0.01 s the strokes close up into a band.
     PlotSeries band{curves[k].point + " +- s.d.", {}, {}, light};
     for (const AggregateRow& r : curves[k].rows) {
       const MeanStd& m = blocked ? r.blocked_fraction : r.residue;
-      mean.xs.push_back(r.t_s);
-      mean.ys.push_back(scale * m.mean);
       if (!std::isfinite(m.std)) continue;
       band.xs.insert(band.xs.end(), {r.t_s, r.t_s, NAN});
       band.ys.insert(band.ys.end(), {scale * (m.mean - m.std), scale * (m.mean + m.std), NAN});
     }
-    if (!band.xs.empty()) spec.series.push_back(band);
-    spec.series.push_back(mean);
+    if (!band.xs.empty()) spec.series.push_back(std::move(band));
+    spec.series.push_back(preset.series[k]);
   }
+  if (blocked) spec.y = {false, 0.0, 100.0};
   return write_plot_png(spec, kPlotWidthPx, kPlotHeightPx, path, error);
 }
 
