@@ -32,6 +32,7 @@ bool read_bed(const std::string& path, std::vector<ExplicitParticle>& out) {
                      &e.diameter_m) == 10)
     out.push_back(e);
   std::fclose(f);
+  out.shrink_to_fit();  // (the bed's growth slack is not the simulator's memory)
   return !out.empty();
 }
 

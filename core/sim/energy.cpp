@@ -1,6 +1,7 @@
 #include "core/sim/energy.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -41,12 +42,39 @@ void reset_energy_ledger(World& w) {
   Particles& p = w.state.particles;
   // forces of the state at t = 0 (a just-opened shutter gone); the histories stay as they were,
   // since a force pass also advances them by one step's slip
-  const std::vector<double> pair_xi = w.state.neighbours.xi;
-  const std::vector<WallHistory> wall_xi = p.wall;
+  // (only the used slots and the pairs with a history are kept aside: a full copy of both
+  // would be a third of the peak memory at large N)
+  VerletList& list = w.state.neighbours;
+  // (by their bits: a -0 component is kept as it was)
+  auto nonzero = [&](std::size_t k) {
+    return (std::bit_cast<std::uint64_t>(list.xi[3 * k]) | std::bit_cast<std::uint64_t>(list.xi[3 * k + 1]) |
+            std::bit_cast<std::uint64_t>(list.xi[3 * k + 2])) != 0;
+  };
+  std::size_t used = 0, held = 0;
+  for (const WallHistory& h : p.wall) used += h.key != 0;
+  for (std::size_t k = 0; k < list.pairs(); ++k) held += nonzero(k);
+  std::vector<std::pair<std::size_t, WallHistory>> wall_xi;
+  wall_xi.reserve(used);
+  for (std::size_t k = 0; k < p.wall.size(); ++k)
+    if (p.wall[k].key != 0) wall_xi.emplace_back(k, p.wall[k]);
+  std::vector<std::uint32_t> pair_k;
+  std::vector<double> pair_xi;
+  pair_k.reserve(held);
+  pair_xi.reserve(3 * held);
+  for (std::size_t k = 0; k < list.pairs(); ++k)
+    if (nonzero(k)) {
+      pair_k.push_back(static_cast<std::uint32_t>(k));
+      pair_xi.insert(pair_xi.end(), &list.xi[3 * k], &list.xi[3 * k] + 3);
+    }
   Guard ignored;
   compute_forces(w, ignored);
-  w.state.neighbours.xi = pair_xi;
-  p.wall = wall_xi;
+  // what the pass wrote is undone: every pair and slot back to its value before it (bit for
+  // bit: a zero stays zero, the rest is copied back)
+  std::fill(list.xi.begin(), list.xi.end(), 0.0);
+  for (std::size_t m = 0; m < pair_k.size(); ++m)
+    for (int d = 0; d < 3; ++d) list.xi[3 * pair_k[m] + d] = pair_xi[3 * m + d];
+  std::fill(p.wall.begin(), p.wall.end(), WallHistory{});
+  for (const auto& [k, h] : wall_xi) p.wall[k] = h;
   for (std::size_t i = 0; i < p.size(); ++i) { p.work_in[i] = 0; p.dissipated[i] = 0; }
   w.state.removed_energy_j = w.state.removed_work_j = w.state.removed_dissipated_j = 0;
   const EnergyLedger l = energy_ledger(w);

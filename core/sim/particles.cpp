@@ -1,5 +1,7 @@
 #include "core/sim/particles.hpp"
 
+#include <algorithm>
+
 namespace sievelab {
 
 namespace {
@@ -31,11 +33,31 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   for (std::size_t k = 0; k < order.size(); ++k)  // unknown (never set): assume all slots used
     spare.live[k] = order[k] < wall_live.size() ? wall_live[order[k]] : static_cast<std::uint8_t>(kWallSlots);
   wall_live.swap(spare.live);
-  std::vector<WallHistory>& slots = spare.wall;
-  slots.resize(order.size() * kWallSlots);
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int s = 0; s < kWallSlots; ++s) slots[k * kWallSlots + s] = wall[order[k] * kWallSlots + s];
-  wall.swap(slots);
+  // the wall history in place: order extended to a permutation of all n (the dropped
+  // particles last), applied cycle by cycle, then cut to the kept ones
+  const std::size_t n = wall.size() / kWallSlots;
+  std::vector<std::uint32_t>& perm = spare.perm;
+  std::vector<std::uint8_t>& done = spare.done;
+  done.assign(n, 0);
+  perm.assign(order.begin(), order.end());
+  for (std::uint32_t src : order) done[src] = 1;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!done[k]) perm.push_back(static_cast<std::uint32_t>(k));
+  std::fill(done.begin(), done.end(), 0);
+  WallHistory held[kWallSlots];
+  for (std::size_t start = 0; start < n; ++start) {
+    if (done[start] || perm[start] == start) continue;
+    std::copy_n(&wall[start * kWallSlots], kWallSlots, held);
+    std::size_t k = start;
+    for (;;) {
+      done[k] = 1;
+      const std::size_t src = perm[k];
+      if (src == start) { std::copy_n(held, kWallSlots, &wall[k * kWallSlots]); break; }
+      std::copy_n(&wall[src * kWallSlots], kWallSlots, &wall[k * kWallSlots]);
+      k = src;
+    }
+  }
+  wall.resize(order.size() * kWallSlots);
 }
 
 }  // namespace sievelab

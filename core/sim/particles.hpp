@@ -31,7 +31,9 @@ struct Particles {
   std::vector<std::uint32_t> id;        // stable id, 0..n0-1 in creation order
   std::vector<SizeClass> size_class;
   std::vector<WallHistory> wall;        // (n x kWallSlots)
-  std::vector<std::uint8_t> wall_live;  // (n) at least the number of used slots of wall (0: skip them)
+  // (n) every used slot of particle i is below wall_live[i] (0: skip them); the step keeps the
+  // used slots first and wall_live their count, anything else may leave holes below the bound
+  std::vector<std::uint8_t> wall_live;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
@@ -45,8 +47,9 @@ struct Particles {
     std::vector<double> real;
     std::vector<std::uint32_t> ids;
     std::vector<SizeClass> classes;
-    std::vector<WallHistory> wall;
     std::vector<std::uint8_t> live;
+    std::vector<std::uint32_t> perm;  // the wall history is permuted in place (it is the largest array)
+    std::vector<std::uint8_t> done;
   } spare;
 };
 

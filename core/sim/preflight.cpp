@@ -47,8 +47,21 @@ double release_speed(double e_star_pa, double r_eff_m, double m_eff_kg, double o
   return std::sqrt(2 * elastic_j / m_eff_kg);
 }
 
+// The overlaps beyond the guard's limit, in the order found, and the largest release speed
+// of the others: one record per overlap would be the largest allocation of a big settled bed.
+struct Overlaps {
+  double limit = 0;
+  std::vector<Overlap> beyond;
+  double release_mps = 0;  // of those within the limit
+  bool keep(double ratio, double release_mps_of_it) {
+    if (ratio > limit) return true;
+    release_mps = std::max(release_mps, release_mps_of_it);
+    return false;
+  }
+};
+
 // Pairs by a sweep along x; explicit beds are small, and this stays O(n log n + contacts).
-void pair_overlaps(const World& w, std::vector<Overlap>& out) {
+void pair_overlaps(const World& w, Overlaps& out) {
   const Particles& p = w.state.particles;
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), 0);
@@ -69,13 +82,14 @@ void pair_overlaps(const World& w, std::vector<Overlap>& out) {
       const double r_eff = p.radius[i] * p.radius[j] / rsum;
       const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       o.release_mps = release_speed(w.model.particle_law.e_star_pa, r_eff, m_eff, rsum - dist);
+      if (!out.keep(o.ratio, o.release_mps)) continue;
       o.what = "place their centres at least " + mm(rsum) + " apart (they are " + mm(dist) + " apart)";
-      out.push_back(o);
+      out.beyond.push_back(o);
     }
   }
 }
 
-void wall_overlaps(const World& w, std::vector<Overlap>& out) {
+void wall_overlaps(const World& w, Overlaps& out) {
   const Model& m = w.model;
   const Particles& p = w.state.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -87,8 +101,9 @@ void wall_overlaps(const World& w, std::vector<Overlap>& out) {
       o.i = i;
       o.ratio = overlap / r;
       o.release_mps = release_speed(m.wall_law.e_star_pa, r_eff, p.mass[i], overlap);
+      if (!out.keep(o.ratio, o.release_mps)) return;
       o.what = wall + "; move it " + mm(overlap) + " away from it";
-      out.push_back(o);
+      out.beyond.push_back(o);
     };
     if (m.column) {
       const double rho = std::hypot(c.x(), c.y());
@@ -98,7 +113,7 @@ void wall_overlaps(const World& w, std::vector<Overlap>& out) {
         o.ratio = 1e300;
         o.what = "its centre lies outside the column (" + mm(rho) + " from the axis, the column's radius is " +
                  mm(m.column_radius_m) + ")";
-        out.push_back(o);
+        if (out.keep(o.ratio, o.release_mps)) out.beyond.push_back(o);
       } else {
         add(rho + r - m.column_radius_m, r, "the column's wall");
       }
@@ -183,13 +198,14 @@ void preflight(World& w, const SimulationOptions& options) {
   const double limit = m.overlap_limit;
 
   // 2. explicit particles placed overlapping (a generated bed is placed without touching)
-  std::vector<Overlap> overlaps;
+  Overlaps overlaps;
+  overlaps.limit = limit;
   if (!m.scene.particle.empty()) {
     pair_overlaps(w, overlaps);
     wall_overlaps(w, overlaps);
   }
-  double release_mps = 0;
-  for (const Overlap& o : overlaps) {
+  double release_mps = overlaps.release_mps;
+  for (const Overlap& o : overlaps.beyond) {
     if (o.ratio > limit) {
       std::ostringstream os;
       os << "[[particle]] " << o.i;

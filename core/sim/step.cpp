@@ -20,6 +20,7 @@
 // what a scene does not have is not in its loop.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <sstream>
 
@@ -66,21 +67,6 @@ inline void note_overlap(Guard& g, double ratio, long id) {
   }
 }
 
-// Particles [begin, end) of the blocks a thread takes: contiguous runs of whole blocks.
-struct Range {
-  int block_begin, block_end;
-  std::uint32_t begin, end;
-};
-Range thread_range(const VerletList& l, int t, int threads) {
-  const int blocks = l.blocks();
-  Range r;
-  r.block_begin = blocks * t / threads;
-  r.block_end = blocks * (t + 1) / threads;
-  r.begin = l.block_start[r.block_begin];
-  r.end = l.block_start[r.block_end];
-  return r;
-}
-
 // Everything pass C needs that is fixed for one step.
 struct PassConstants {
   double dt, h, g;
@@ -110,6 +96,16 @@ View view_of(Particles& p, VerletList& l) {
           p.tx.data(), p.ty.data(), p.tz.data(), p.radius.data(), p.mass.data(), p.inv_mass.data(),
           p.inv_inertia.data(), p.dissipated.data(), p.work_in.data(), p.wall_live.data(), l.xi.data(),
           l.touching.data(), l.partner.data(), l.offset.data(), l.cross_begin.data()};
+}
+
+// The pair constants of pair k: base[index[k]], base the kinds' table or the per-pair array.
+struct PairTable {
+  const PairConstants* __restrict base;
+  const std::uint32_t* __restrict index;
+  const PairConstants& get(std::size_t k) const { return base[index[k]]; }
+};
+PairTable pair_table(const World& w) {
+  return {w.species_count > 0 ? w.species_pairs.data() : w.pair_constants.data(), w.pair_kind.data()};
 }
 
 // What a touching pair gives both particles.
@@ -159,7 +155,7 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
   VerletList& list = w.state.neighbours;
   const View p = view_of(particles, list);
   const ContactLaw& law = w.model.particle_law;
-  const PairConstants* constants = w.pair_constants.data();
+  const PairTable constants = pair_table(w);
   const double dt = w.model.dt_s;
   double* out_all = w.cross_out.data();
   for (std::uint32_t i = begin; i < end; ++i) {
@@ -167,7 +163,7 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
     for (std::uint32_t k = list.cross_begin[i]; k < list.offset[i + 1]; ++k, ++slot) {
       const std::uint32_t j = list.partner[k];
       PairResult pr;
-      if (!pair_contact(p, law, constants[k], dt, i, j, k, pr)) continue;
+      if (!pair_contact(p, law, constants.get(k), dt, i, j, k, pr)) continue;
       double* out = out_all + 8 * static_cast<std::size_t>(slot);
       out[0] = pr.c.force[0]; out[1] = pr.c.force[1]; out[2] = pr.c.force[2];
       out[3] = pr.nt[0]; out[4] = pr.nt[1]; out[5] = pr.nt[2];
@@ -243,7 +239,7 @@ template <int Kind, bool Column, bool Planes>
   double* __restrict elastic_sum = w.elastic.data();
   double* __restrict dissipated_sum = w.dissipated_step.data();
   const View v = view_of(p, list);
-  const PairConstants* __restrict constants = w.pair_constants.data();
+  const PairTable constants = pair_table(w);
   WallHistory* __restrict wall = p.wall.data();
   const std::uint32_t* __restrict id = p.id.data();
   const std::uint32_t *__restrict cross_in_offset = list.cross_in_offset.data(), *__restrict cross_in = list.cross_in.data();
@@ -278,7 +274,7 @@ template <int Kind, bool Column, bool Planes>
     for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
       const std::uint32_t j = v.partner[k];
       PairResult pr;
-      if (!pair_contact(v, plaw, constants[k], dt, i, j, k, pr)) continue;
+      if (!pair_contact(v, plaw, constants.get(k), dt, i, j, k, pr)) continue;
       const double* fc = pr.c.force;
       const double half_dissipated = 0.5 * pr.c.dissipated_j, half_elastic = 0.5 * pr.c.elastic_j;
       f += Vec3(fc[0], fc[1], fc[2]);
@@ -306,21 +302,29 @@ template <int Kind, bool Column, bool Planes>
     f.z() -= v.mass[i] * pc.g;
     const int nh = wall_hits<Kind, Column, Planes>(w.model, v, pc, i, hits);
     if (nh > 0 || v.wall_live[i]) {
+      // The used slots are kept first (wall_live: their count, or a bound on where they are):
+      // the contacts that ended are forgotten and the rest moved down in order, a new contact
+      // takes the next free slot. Which contacts have a slot (and their values) is what
+      // first-free reuse would give: only where a slot lives differs, so one cache line is
+      // touched for a particle on the floor, not all eight slots.
       WallHistory* slots = &wall[i * kWallSlots];
-      for (int s = 0; s < kWallSlots; ++s) {  // forget contacts that ended
+      const int bound = std::min<int>(v.wall_live[i], kWallSlots);
+      int used = 0;
+      for (int s = 0; s < bound; ++s) {
         if (slots[s].key == 0) continue;
         bool live = false;
         for (int hh = 0; hh < nh; ++hh) live |= hits[hh].key == slots[s].key;
-        if (!live) slots[s] = WallHistory{};
+        if (!live) { slots[s] = WallHistory{}; continue; }
+        if (s != used) { slots[used] = slots[s]; slots[s] = WallHistory{}; }
+        ++used;
       }
       const Vec3 vel(v.vx[i], v.vy[i], v.vz[i]), omega(v.wx[i], v.wy[i], v.wz[i]);
       for (int hh = 0; hh < nh; ++hh) {
         const WallHit& hit = hits[hh];
         WallHistory* wslot = nullptr;
-        for (int s = 0; s < kWallSlots && !wslot; ++s)
+        for (int s = 0; s < used && !wslot; ++s)
           if (slots[s].key == hit.key) wslot = &slots[s];
-        for (int s = 0; s < kWallSlots && !wslot; ++s)
-          if (slots[s].key == 0) { wslot = &slots[s]; wslot->key = hit.key; }
+        if (!wslot && used < kWallSlots) { wslot = &slots[used++]; wslot->key = hit.key; }
         Vec3 xi = wslot ? Vec3(wslot->xi[0], wslot->xi[1], wslot->xi[2]) : Vec3(0, 0, 0);
         const Vec3 v_wall(0, 0, hit.wall_vz_mps);
         const Vec3 v_rel = vel - r * omega.cross(hit.normal) - v_wall;
@@ -333,9 +337,7 @@ template <int Kind, bool Column, bool Planes>
         work += c.force.dot(v_wall) * dt;  // power the moving wall puts into the particle
         note_overlap(guard, hit.overlap_m / r, id[i]);
       }
-      int live = 0;
-      for (int s = 0; s < kWallSlots; ++s) live += slots[s].key != 0;
-      v.wall_live[i] = static_cast<std::uint8_t>(live);
+      v.wall_live[i] = static_cast<std::uint8_t>(used);
     }
     v.fx[i] = f.x(); v.fy[i] = f.y(); v.fz[i] = f.z();
     v.tx[i] = t.x(); v.ty[i] = t.y(); v.tz[i] = t.z();
@@ -393,13 +395,50 @@ void force_passes(World& w, Guard& guard, bool kick) {
   w.elastic.resize(n);
   w.dissipated_step.resize(n);
   if (s.particles.wall_live.size() != n) s.particles.wall_live.assign(n, kWallSlots);
-  if (w.constants_build != list.builds || w.pair_constants.size() != list.pairs()) {
-    // once per list build: what each pair's contact needs that only the pair decides
+  if (w.constants_build != list.builds || w.pair_kind.size() != list.pairs()) {
+    // once per list build: what each pair's contact needs that only the pair decides. Kinds of
+    // particle (radius and mass, bit for bit) first: one entry per kind of pair, the same
+    // numbers as one per pair (the same function of the same inputs), 36 bytes less per pair
+    // to keep and stream; one per pair when there are more than kMaxSpecies kinds.
     const Particles& p = s.particles;
-    w.pair_constants.resize(list.pairs());
-    for (std::size_t k = 0; k < list.pairs(); ++k) {
-      const std::uint32_t i = list.owner[k], j = list.partner[k];
-      w.pair_constants[k] = pair_constants(m.particle_law, p.radius[i], p.radius[j], p.mass[i], p.mass[j], m.dt_s);
+    std::array<std::uint64_t, 2 * World::kMaxSpecies> kind{};
+    std::array<std::size_t, World::kMaxSpecies> first{};  // a particle of each kind
+    int kinds = 0;
+    bool table = true;
+    w.species.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t r = std::bit_cast<std::uint64_t>(p.radius[i]), ms = std::bit_cast<std::uint64_t>(p.mass[i]);
+      int a = 0;
+      while (a < kinds && !(kind[2 * a] == r && kind[2 * a + 1] == ms)) ++a;
+      if (a == kinds) {
+        if (kinds == World::kMaxSpecies) { table = false; break; }
+        kind[2 * a] = r;
+        kind[2 * a + 1] = ms;
+        first[a] = i;
+        ++kinds;
+      }
+      w.species[i] = static_cast<std::uint8_t>(a);
+    }
+    w.pair_kind.resize(list.pairs());
+    if (table) {
+      w.species_count = kinds;
+      w.species_pairs.resize(static_cast<std::size_t>(kinds) * kinds);
+      for (int a = 0; a < kinds; ++a)
+        for (int b = 0; b < kinds; ++b) {
+          const std::size_t i = first[a], j = first[b];
+          w.species_pairs[a * kinds + b] = pair_constants(m.particle_law, p.radius[i], p.radius[j], p.mass[i], p.mass[j], m.dt_s);
+        }
+      for (std::size_t k = 0; k < list.pairs(); ++k)
+        w.pair_kind[k] = static_cast<std::uint32_t>(w.species[list.owner[k]] * kinds + w.species[list.partner[k]]);
+      std::vector<PairConstants>().swap(w.pair_constants);
+    } else {
+      w.species_count = 0;
+      w.pair_constants.resize(list.pairs());
+      for (std::size_t k = 0; k < list.pairs(); ++k) {
+        const std::uint32_t i = list.owner[k], j = list.partner[k];
+        w.pair_constants[k] = pair_constants(m.particle_law, p.radius[i], p.radius[j], p.mass[i], p.mass[j], m.dt_s);
+        w.pair_kind[k] = static_cast<std::uint32_t>(k);
+      }
     }
     w.constants_build = list.builds;
   }
@@ -414,22 +453,23 @@ void force_passes(World& w, Guard& guard, bool kick) {
   pc.kick = kick;
   pc.below = pc.zm + m.mesh.bottom_z_m;
   const BlockPass pass = pick_pass(m, w.generic_step);
+  // one task per block, whichever thread claims it (ThreadPool::run_tasks); the guards per block
   std::array<Guard, kMaxThreads>& parts = w.thread_guards;
-  for (Guard& g : parts) g = Guard{};
-  const int threads = std::min(w.pool->size(), kMaxThreads);
+  const int blocks = list.blocks();
+  for (int b = 0; b < blocks; ++b) parts[b] = Guard{};
   if (list.cross_pairs() > 0) {
-    w.pool->run([&](int t, int) {
-      if (t >= threads) return;
-      const Range r = thread_range(list, t, threads);
-      cross_pairs(w, r.begin, r.end, parts[t]);
+    w.pool->run_tasks(blocks, [&](int b) {
+      Guard local;  // on the thread's own stack: the guards side by side in parts share a cache line
+      cross_pairs(w, list.block_start[b], list.block_start[b + 1], local);
+      parts[b] = local;
     });
   }
-  w.pool->run([&](int t, int) {
-    if (t >= threads) return;
-    const Range r = thread_range(list, t, threads);
-    for (int b = r.block_begin; b < r.block_end; ++b) pass(w, pc, b, parts[t]);
+  w.pool->run_tasks(blocks, [&](int b) {
+    Guard local = parts[b];
+    pass(w, pc, b, local);
+    parts[b] = local;
   });
-  for (int t = 0; t < threads; ++t) combine(guard, parts[t]);
+  for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
   if (!kick) {
     // A forces-only pass may be undone by its caller (reset_energy_ledger puts the histories
     // back): mark every history as possibly live, the next step tidies up.
@@ -440,17 +480,18 @@ void force_passes(World& w, Guard& guard, bool kick) {
 
 // Pass A.
 void kick_drift(World& w, Guard& guard) {
-  Particles& p = w.state.particles;
+  Particles& particles = w.state.particles;
   const VerletList& list = w.state.neighbours;
   const double dt = w.model.dt_s, h = 0.5 * dt;
   std::array<Guard, kMaxThreads>& parts = w.thread_guards;
-  for (Guard& g : parts) g = Guard{};
-  const int threads = std::min(w.pool->size(), kMaxThreads);
-  w.pool->run([&](int t, int) {
-    if (t >= threads) return;
-    const Range r = thread_range(list, t, threads);
-    Guard& local = parts[t];
-    for (std::size_t i = r.begin; i < r.end; ++i) {
+  const int blocks = list.blocks();
+  w.pool->run_tasks(blocks, [&](int b) {
+    const std::uint32_t begin = list.block_start[b], end = list.block_start[b + 1];
+    const View p = view_of(particles, w.state.neighbours);
+    const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
+    const std::uint32_t* __restrict id = particles.id.data();
+    Guard local;  // (see force_passes)
+    for (std::size_t i = begin; i < end; ++i) {
       p.vx[i] += h * p.fx[i] * p.inv_mass[i];
       p.vy[i] += h * p.fy[i] * p.inv_mass[i];
       p.vz[i] += h * p.fz[i] * p.inv_mass[i];
@@ -460,16 +501,17 @@ void kick_drift(World& w, Guard& guard) {
       p.x[i] += dt * p.vx[i];
       p.y[i] += dt * p.vy[i];
       p.z[i] += dt * p.vz[i];
-      const double dx = p.x[i] - p.x0[i], dy = p.y[i] - p.y0[i], dz = p.z[i] - p.z0[i];
+      const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) {
-        if (local.nan_id < 0 || p.id[i] < local.nan_id) local.nan_id = p.id[i];
+        if (local.nan_id < 0 || id[i] < local.nan_id) local.nan_id = id[i];
       } else if (d2 > local.max_disp2) {
         local.max_disp2 = d2;
       }
     }
+    parts[b] = local;
   });
-  for (int t = 0; t < threads; ++t) combine(guard, parts[t]);
+  for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
 }
 
 [[noreturn]] void stop(const World& w, long particle_id, const std::string& cause) {

@@ -101,8 +101,17 @@ class World {
   std::vector<double> cross_out;
   std::vector<double> elastic;          // (n) elastic energy in the particle's contacts (pairs halved)
   std::vector<double> dissipated_step;  // (n) scratch: dissipated in the particle's contacts this step
-  std::array<Guard, kMaxThreads> thread_guards{};  // per-thread results of a pass
-  std::vector<PairConstants> pair_constants;       // (pairs) of the list build constants_build
+  std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
+  // Pair constants of the list build constants_build, pair k's at base[pair_kind[k]]: when the
+  // particles come in at most kMaxSpecies kinds (radius and mass, bit for bit), base is
+  // species_pairs, one entry per kind of pair (species_count^2, particle i's kind species[i]),
+  // and pair_constants is empty; else base is pair_constants, one per pair, species_count 0.
+  std::vector<PairConstants> pair_constants;
+  std::vector<std::uint32_t> pair_kind;         // (pairs)
+  std::vector<std::uint8_t> species;            // (n) scratch of the build
+  std::vector<PairConstants> species_pairs;     // (species_count x species_count)
+  int species_count = 0;
+  static constexpr int kMaxSpecies = 8;
   std::uint64_t constants_build = ~std::uint64_t{0};
   // Run the generic force pass (every scene feature tested at run time) instead of the one
   // specialised for this scene: the same numbers, for benchmarks of what specialising saves.

@@ -1,6 +1,9 @@
-// A fork-join pool for the step's parallel passes. Work is split into fixed contiguous parts,
-// one per thread; every body writes only its own items, so results do not depend on the
-// number of threads. The body is called through a plain function pointer and a context
+// A fork-join pool for the step's parallel passes. Work is split into fixed tasks (the step's
+// blocks); every task writes only its own items, so results depend neither on the number of
+// threads nor on which thread runs which task. Tasks are claimed from a shared counter: the
+// caller starts on them at once and a worker joins as soon as it is awake, so a worker that the
+// OS has descheduled (a busy machine) delays nothing it has not claimed; the caller waits only
+// for tasks that are running. The body is called through a plain function pointer and a context
 // pointer (no std::function, nothing allocated per call). Workers spin briefly (a pass lasts
 // microseconds; a wake-up would cost as much) and then sleep on a condition variable; a job
 // wakes sleepers under the mutex, so no wake-up is lost however the threads are scheduled.
@@ -8,6 +11,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -24,21 +28,29 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
-  // Calls body(thread, threads) once on every thread (the caller is thread 0); returns when
-  // all are done.
+  // Calls body(task) once for every task in [0, tasks), on whichever thread claims it (the
+  // caller claims first, in increasing order); returns when all are done.
   template <class F>
-  void run(F&& body) {
-    if (workers_.empty()) {
-      body(0, 1);
+  void run_tasks(int tasks, F&& body) {
+    if (workers_.empty() || tasks <= 1) {
+      for (int t = 0; t < tasks; ++t) body(t);
       return;
     }
     using Body = std::remove_reference_t<F>;
-    dispatch([](void* ctx, int t, int n) { (*static_cast<Body*>(ctx))(t, n); },
-             const_cast<void*>(static_cast<const void*>(&body)));
+    dispatch([](void* ctx, int t) { (*static_cast<Body*>(ctx))(t); }, const_cast<void*>(static_cast<const void*>(&body)),
+             tasks);
   }
 
-  // Calls body(begin, end) over [0, n) split into size() contiguous chunks; the calling
-  // thread takes the first chunk. Returns when all are done.
+  // Calls body(part, size()) once for every part in [0, size()) (any thread may run any part);
+  // returns when all are done.
+  template <class F>
+  void run(F&& body) {
+    const int parts = size();
+    run_tasks(parts, [&](int t) { body(t, parts); });
+  }
+
+  // Calls body(begin, end) over [0, n) split into size() contiguous chunks. Returns when all
+  // are done.
   template <class F>
   void parallel_for(std::size_t n, F&& body) {
     const std::size_t parts = static_cast<std::size_t>(size());
@@ -54,15 +66,21 @@ class ThreadPool {
   }
 
  private:
-  using Trampoline = void (*)(void*, int, int);
-  void dispatch(Trampoline fn, void* ctx);
-  void worker_loop(int index);
+  using Trampoline = void (*)(void*, int);
+  void dispatch(Trampoline fn, void* ctx, int tasks);
+  // claims and runs tasks of job `job` until none is left
+  void work_on(std::uint32_t job);
+  void worker_loop();
 
   std::vector<std::thread> workers_;
-  Trampoline fn_ = nullptr;
+  Trampoline fn_ = nullptr;  // of the current job: written before claim_ is published
   void* ctx_ = nullptr;
-  std::atomic<unsigned> generation_{0};
-  alignas(64) std::atomic<int> pending_{0};
+  std::uint32_t job_ = 0;    // the caller's job number (the caller alone writes it)
+  // (job << 32) | (tasks << 16) | next task: a claim is a compare-exchange that names its job,
+  // so a late worker can never take a task of a job that is over
+  alignas(64) std::atomic<std::uint64_t> claim_{0};
+  alignas(64) std::atomic<int> done_{0};  // tasks finished of the current job
+  alignas(64) std::atomic<unsigned> generation_{0};
   std::atomic<bool> stop_{false};
   std::atomic<int> sleepers_{0};  // workers in (or entering) the condition-variable wait
   std::mutex mutex_;
