@@ -21,16 +21,23 @@ int block_count(std::size_t n) {
 void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
   VerletList::Scratch& sc = list.scratch;
   // 1. remember the history of the pairs in contact, by id
+  // (counted first: the held pairs are the largest scratch of a rebuild, no growth slack)
+  std::size_t held = 0;
+  for (std::size_t k = 0; k < list.owner.size(); ++k) {
+    const double* s = &list.xi[3 * k];
+    held += s[0] != 0 || s[1] != 0 || s[2] != 0;
+  }
   sc.old.clear();
+  sc.old.reserve(held);
   for (std::size_t k = 0; k < list.owner.size(); ++k) {
     const double* s = &list.xi[3 * k];
     if (s[0] != 0 || s[1] != 0 || s[2] != 0)
-      sc.old.emplace_back(pair_key(p.id[list.owner[k]], p.id[list.partner[k]]), static_cast<std::uint32_t>(k));
+      sc.old.push_back({pair_key(p.id[list.owner[k]], p.id[list.partner[k]]), {s[0], s[1], s[2]}});
   }
-  std::sort(sc.old.begin(), sc.old.end());
-  sc.old_xi.resize(3 * sc.old.size());
-  for (std::size_t m = 0; m < sc.old.size(); ++m)
-    for (int c = 0; c < 3; ++c) sc.old_xi[3 * m + c] = list.xi[3 * sc.old[m].second + c];
+  // (keys are unique: one entry per pair)
+  std::sort(sc.old.begin(), sc.old.end(), [](const VerletList::Scratch::Held& a, const VerletList::Scratch::Held& b) {
+    return a.key < b.key;
+  });
 
   // 2. sort the living particles by cell
   const std::size_t n_all = p.size();
@@ -84,8 +91,13 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
   // 3. pairs i < j within r_i + r_j + skin, scanning the 27 cells around i's; the cells are
   // visited in increasing index order, so each owner's partners come out sorted
   list.offset.assign(n + 1, 0);
+  // room for the last build's pairs and an eighth more: a list that grows a little reallocates
+  // once to a little more, not to twice its size
+  const std::size_t room = list.owner.size() + list.owner.size() / 8 + 64;
   list.owner.clear();
   list.partner.clear();
+  list.owner.reserve(room);
+  list.partner.reserve(room);
   for (std::size_t i = 0; i < n; ++i) {
     long c[3];
     cell_of(i, c);
@@ -146,10 +158,10 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
   if (!sc.old.empty()) {
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint64_t key = pair_key(p.id[list.owner[k]], p.id[list.partner[k]]);
-      auto it = std::lower_bound(sc.old.begin(), sc.old.end(), std::make_pair(key, 0u));
-      if (it != sc.old.end() && it->first == key) {
-        const std::size_t m = static_cast<std::size_t>(it - sc.old.begin());
-        for (int d = 0; d < 3; ++d) list.xi[3 * k + d] = sc.old_xi[3 * m + d];
+      auto it = std::lower_bound(sc.old.begin(), sc.old.end(), key,
+                                 [](const VerletList::Scratch::Held& h, std::uint64_t v) { return h.key < v; });
+      if (it != sc.old.end() && it->key == key) {
+        for (int d = 0; d < 3; ++d) list.xi[3 * k + d] = it->xi[d];
         list.touching[k] = 1;
       }
     }

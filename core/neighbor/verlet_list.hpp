@@ -40,8 +40,11 @@ struct VerletList {
 
   // work space of the rebuild, kept so that a rebuild allocates nothing once warm
   struct Scratch {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> old;  // (pair key by ids, old pair index)
-    std::vector<double> old_xi;
+    struct Held {
+      std::uint64_t key;  // the pair by ids
+      double xi[3];
+    };
+    std::vector<Held> old;  // the pairs with a history, by key
     std::vector<std::uint32_t> living, cell_start, cell_index, order, fill;
   } scratch;
 

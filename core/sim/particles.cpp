@@ -5,11 +5,26 @@
 namespace sievelab {
 
 namespace {
+// v[k] = old v[perm[k]] for every k in [0, n), items of `stride` elements, in place: cycle by
+// cycle, done marking the items already written.
 template <class T>
-void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
+void permute_in_place(std::vector<T>& v, const std::vector<std::uint32_t>& perm, std::vector<std::uint8_t>& done,
+                      std::size_t stride) {
+  const std::size_t n = perm.size();
+  std::fill(done.begin(), done.end(), 0);
+  T held[kWallSlots];
+  for (std::size_t start = 0; start < n; ++start) {
+    if (done[start] || perm[start] == start) continue;
+    std::copy_n(&v[start * stride], stride, held);
+    std::size_t k = start;
+    for (;;) {
+      done[k] = 1;
+      const std::size_t src = perm[k];
+      if (src == start) { std::copy_n(held, stride, &v[k * stride]); break; }
+      std::copy_n(&v[src * stride], stride, &v[k * stride]);
+      k = src;
+    }
+  }
 }
 }  // namespace
 
@@ -24,18 +39,11 @@ void Particles::resize(std::size_t n) {
 }
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
-                  &mass, &inv_mass, &inv_inertia, &work_in, &dissipated, &x0, &y0, &z0})
-    permute(*v, order, spare.real);
-  permute(id, order, spare.ids);
-  permute(size_class, order, spare.classes);
-  spare.live.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k)  // unknown (never set): assume all slots used
-    spare.live[k] = order[k] < wall_live.size() ? wall_live[order[k]] : static_cast<std::uint8_t>(kWallSlots);
-  wall_live.swap(spare.live);
-  // the wall history in place: order extended to a permutation of all n (the dropped
-  // particles last), applied cycle by cycle, then cut to the kept ones
-  const std::size_t n = wall.size() / kWallSlots;
+  // In place, with no second copy of any array (the wall history is the largest): order
+  // extended to a permutation of all n (the dropped particles last), applied cycle by cycle,
+  // then every array cut to the kept ones.
+  const std::size_t n = size(), m = order.size();
+  if (wall_live.size() != n) wall_live.assign(n, static_cast<std::uint8_t>(kWallSlots));  // unknown: all slots
   std::vector<std::uint32_t>& perm = spare.perm;
   std::vector<std::uint8_t>& done = spare.done;
   done.assign(n, 0);
@@ -43,21 +51,19 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   for (std::uint32_t src : order) done[src] = 1;
   for (std::size_t k = 0; k < n; ++k)
     if (!done[k]) perm.push_back(static_cast<std::uint32_t>(k));
-  std::fill(done.begin(), done.end(), 0);
-  WallHistory held[kWallSlots];
-  for (std::size_t start = 0; start < n; ++start) {
-    if (done[start] || perm[start] == start) continue;
-    std::copy_n(&wall[start * kWallSlots], kWallSlots, held);
-    std::size_t k = start;
-    for (;;) {
-      done[k] = 1;
-      const std::size_t src = perm[k];
-      if (src == start) { std::copy_n(held, kWallSlots, &wall[k * kWallSlots]); break; }
-      std::copy_n(&wall[src * kWallSlots], kWallSlots, &wall[k * kWallSlots]);
-      k = src;
-    }
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &mass, &inv_mass, &inv_inertia, &work_in, &dissipated, &x0, &y0, &z0}) {
+    permute_in_place(*v, perm, done, 1);
+    v->resize(m);
   }
-  wall.resize(order.size() * kWallSlots);
+  permute_in_place(id, perm, done, 1);
+  id.resize(m);
+  permute_in_place(size_class, perm, done, 1);
+  size_class.resize(m);
+  permute_in_place(wall_live, perm, done, 1);
+  wall_live.resize(m);
+  permute_in_place(wall, perm, done, kWallSlots);
+  wall.resize(m * kWallSlots);
 }
 
 }  // namespace sievelab

@@ -41,14 +41,9 @@ struct Particles {
   // subset of indices): the neighbour list uses it to sort by cell and drop sieved particles.
   void reorder(const std::vector<std::uint32_t>& order);
 
-  // work space of reorder (swapped with the vectors it permutes, so nothing is allocated
-  // once warm); not part of the state
+  // work space of reorder (it permutes every array in place); not part of the state
   struct Spare {
-    std::vector<double> real;
-    std::vector<std::uint32_t> ids;
-    std::vector<SizeClass> classes;
-    std::vector<std::uint8_t> live;
-    std::vector<std::uint32_t> perm;  // the wall history is permuted in place (it is the largest array)
+    std::vector<std::uint32_t> perm;
     std::vector<std::uint8_t> done;
   } spare;
 };

@@ -24,6 +24,20 @@ TEST(ThreadPool, CoversEveryIndexOnce) {
   }
 }
 
+// Every task is run exactly once, whichever thread claims it, for task counts below, at and
+// above the thread count; a worker that wakes late finds the job over and takes nothing.
+TEST(ThreadPool, RunsEveryTaskOnce) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (int tasks : {0, 1, 2, 3, 7, 64}) {
+      std::vector<std::atomic<int>> hits(static_cast<std::size_t>(tasks));
+      for (int round = 0; round < 200; ++round)
+        pool.run_tasks(tasks, [&](int t) { hits[static_cast<std::size_t>(t)].fetch_add(1, std::memory_order_relaxed); });
+      for (int t = 0; t < tasks; ++t) ASSERT_EQ(hits[static_cast<std::size_t>(t)].load(), 200) << "tasks " << tasks << " t " << t;
+    }
+  }
+}
+
 // A pool destroyed right after it is made (its workers may not have started yet) must not hang.
 TEST(ThreadPool, DestroyedAtOnce) {
   for (int k = 0; k < 200; ++k) ThreadPool pool(2);
