@@ -2,7 +2,8 @@
 # Installs every Debian package sievelab uses. Idempotent; needs root (or sudo).
 #   scripts/install-deps.sh            everything: core, CLI, off-screen renderer, window, tests
 #   scripts/install-deps.sh --headless core + CLI + tests only (no GLFW, no ImGui)
-#   scripts/install-deps.sh --peers    also the peer DEM codes (LIGGGHTS, LAMMPS) for bench/cross-checks
+#   scripts/install-deps.sh --peers    also the peer DEM codes (LIGGGHTS, LAMMPS) for bench/cross-checks,
+#                                      clang (fuzzing) and python3-meshio (reads the VTK dumps back in a test)
 set -euo pipefail
 headless=0; peers=0
 for a in "$@"; do
@@ -21,7 +22,7 @@ if [ "$headless" = 0 ]; then
   pkgs+=(libglfw3-dev libimgui-dev xvfb xauth)
 fi
 if [ "$peers" = 1 ]; then
-  pkgs+=(liggghts lammps clang)
+  pkgs+=(liggghts lammps clang python3-meshio)  # peers, the fuzz compiler, an independent VTK reader
 fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq

@@ -32,3 +32,12 @@ if(LibXml2_FOUND AND TARGET app_tests)
   target_link_libraries(app_tests PRIVATE LibXml2::LibXml2)
   target_compile_definitions(app_tests PRIVATE SIEVELAB_HAVE_LIBXML2)
 endif()
+
+# The --vtk dumps read back by an independent VTK XML reader (meshio, Debian python3-meshio);
+# skipped (exit 77) where it is not installed.
+if(TARGET sievelab AND EXISTS /usr/bin/python3)
+  add_test(NAME cli.vtk_meshio
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_meshio_check.py $<TARGET_FILE:sievelab>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny_sieve.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_vtk_meshio)
+  set_tests_properties(cli.vtk_meshio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
