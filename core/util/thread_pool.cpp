@@ -12,13 +12,12 @@ inline void cpu_relax() {
 // a step, short enough to leave the core to others (the window's thread) when the
 // simulation pauses.
 constexpr int kSpins = 4000;
-constexpr std::uint64_t kTaskMask = 0xffff;
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
   if (threads <= 0) threads = 1;
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -31,17 +30,23 @@ ThreadPool::~ThreadPool() {
   for (auto& w : workers_) w.join();
 }
 
-void ThreadPool::work_on(std::uint32_t job) {
-  std::uint64_t c = claim_.load(std::memory_order_acquire);
-  for (;;) {
-    if (static_cast<std::uint32_t>(c >> 32) != job) return;
-    const std::uint64_t next = c & kTaskMask, tasks = (c >> 16) & kTaskMask;
-    if (next >= tasks) return;
-    // acquire: fn_ and ctx_ of this job were written before it was published
-    if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
-    fn_(ctx_, static_cast<int>(next));
-    done_.fetch_add(1, std::memory_order_acq_rel);
-    c = claim_.load(std::memory_order_acquire);
+void ThreadPool::work_on(int me, std::uint64_t job_word) {
+  const std::uint32_t job = static_cast<std::uint32_t>(job_word >> 32);
+  const int tasks = static_cast<int>(job_word & 0xffffffffu), threads = size();
+  // its own share first, then the others' in turn
+  for (int r = 0; r < threads; ++r) {
+    const int owner = (me + r) % threads;
+    const int begin = tasks * owner / threads, end = tasks * (owner + 1) / threads;
+    for (int t = begin; t < end; ++t) {
+      std::uint32_t free = 0;
+      if (flag_[t].load(std::memory_order_relaxed) != 0 ||
+          !flag_[t].compare_exchange_strong(free, job, std::memory_order_acq_rel, std::memory_order_relaxed))
+        continue;
+      // acquire (from the clearing store): fn_ and ctx_ are the current job's, and stay so
+      // until this task is counted done
+      fn_(ctx_, t);
+      done_.fetch_add(1, std::memory_order_acq_rel);
+    }
   }
 }
 
@@ -49,10 +54,11 @@ void ThreadPool::dispatch(Trampoline fn, void* ctx, int tasks) {
   // the previous job is over (done_ reached its task count): nobody reads fn_ or ctx_ now
   fn_ = fn;
   ctx_ = ctx;
-  const std::uint32_t job = ++job_;
+  const std::uint32_t job = ++job_ == 0 ? ++job_ : job_;  // (never 0: 0 marks a free task)
   done_.store(0, std::memory_order_relaxed);
-  claim_.store((static_cast<std::uint64_t>(job) << 32) | (static_cast<std::uint64_t>(tasks) << 16),
-               std::memory_order_release);
+  for (int t = 0; t < tasks; ++t) flag_[t].store(0, std::memory_order_release);
+  const std::uint64_t word = (static_cast<std::uint64_t>(job) << 32) | static_cast<std::uint32_t>(tasks);
+  job_word_.store(word, std::memory_order_release);
   generation_.fetch_add(1, std::memory_order_seq_cst);
   // A worker counts itself a sleeper before its last look at generation_ (both seq_cst): either
   // it sees the new job, or we see it and wake it under the mutex.
@@ -60,14 +66,14 @@ void ThreadPool::dispatch(Trampoline fn, void* ctx, int tasks) {
     { std::lock_guard<std::mutex> lock(mutex_); }
     wake_.notify_all();
   }
-  work_on(job);
+  work_on(0, word);
   int spins = 0;
   while (done_.load(std::memory_order_acquire) != tasks) {
     if (++spins < kSpins) cpu_relax(); else std::this_thread::yield();
   }
 }
 
-void ThreadPool::worker_loop() {
+void ThreadPool::worker_loop(int me) {
   // generation starts at 0: a worker that starts late still sees every job (and the stop)
   unsigned seen = 0;
   for (;;) {
@@ -86,7 +92,7 @@ void ThreadPool::worker_loop() {
     }
     seen = now;
     if (stop_.load(std::memory_order_acquire)) return;
-    work_on(static_cast<std::uint32_t>(claim_.load(std::memory_order_acquire) >> 32));
+    work_on(me, job_word_.load(std::memory_order_acquire));
   }
 }
 

@@ -1,12 +1,13 @@
 // A fork-join pool for the step's parallel passes. Work is split into fixed tasks (the step's
 // blocks); every task writes only its own items, so results depend neither on the number of
-// threads nor on which thread runs which task. Tasks are claimed from a shared counter: the
-// caller starts on them at once and a worker joins as soon as it is awake, so a worker that the
-// OS has descheduled (a busy machine) delays nothing it has not claimed; the caller waits only
-// for tasks that are running. The body is called through a plain function pointer and a context
-// pointer (no std::function, nothing allocated per call). Workers spin briefly (a pass lasts
-// microseconds; a wake-up would cost as much) and then sleep on a condition variable; a job
-// wakes sleepers under the mutex, so no wake-up is lost however the threads are scheduled.
+// threads nor on which thread runs which task. Each thread first takes the tasks of its own
+// share (the same tasks every pass and every step, so a block's data stays in that core's
+// cache), then any task of the others' shares that nobody has claimed yet: a worker that the OS
+// has descheduled (a busy machine) delays nothing it has not claimed, the caller takes its share
+// and waits only for tasks that are running. The body is called through a plain function pointer
+// and a context pointer (no std::function, nothing allocated per call). Workers spin briefly (a
+// pass lasts microseconds; a wake-up would cost as much) and then sleep on a condition variable;
+// a job wakes sleepers under the mutex, so no wake-up is lost however the threads are scheduled.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -28,11 +29,11 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
-  // Calls body(task) once for every task in [0, tasks), on whichever thread claims it (the
-  // caller claims first, in increasing order); returns when all are done.
+  // Calls body(task) once for every task in [0, tasks), on whichever thread claims it (see the
+  // file's head); returns when all are done.
   template <class F>
   void run_tasks(int tasks, F&& body) {
-    if (workers_.empty() || tasks <= 1) {
+    if (workers_.empty() || tasks <= 1 || tasks > kMaxTasks) {
       for (int t = 0; t < tasks; ++t) body(t);
       return;
     }
@@ -66,19 +67,22 @@ class ThreadPool {
   }
 
  private:
+  static constexpr int kMaxTasks = 256;
   using Trampoline = void (*)(void*, int);
   void dispatch(Trampoline fn, void* ctx, int tasks);
-  // claims and runs tasks of job `job` until none is left
-  void work_on(std::uint32_t job);
-  void worker_loop();
+  // thread `me` claims and runs tasks of the job in job_word (its share first) until none is left
+  void work_on(int me, std::uint64_t job_word);
+  void worker_loop(int me);
 
   std::vector<std::thread> workers_;
-  Trampoline fn_ = nullptr;  // of the current job: written before claim_ is published
+  Trampoline fn_ = nullptr;  // of the current job: written before the job's flags are cleared
   void* ctx_ = nullptr;
   std::uint32_t job_ = 0;    // the caller's job number (the caller alone writes it)
-  // (job << 32) | (tasks << 16) | next task: a claim is a compare-exchange that names its job,
-  // so a late worker can never take a task of a job that is over
-  alignas(64) std::atomic<std::uint64_t> claim_{0};
+  alignas(64) std::atomic<std::uint64_t> job_word_{0};  // (job << 32) | tasks
+  // per task: 0 free, else the job number of whoever claimed it. The caller clears the flags of a
+  // new job (release, after fn_ and ctx_) only once the last job is done, so a claim, even by a
+  // worker still thinking of the last job, takes a task of the current job exactly once.
+  alignas(64) std::atomic<std::uint32_t> flag_[kMaxTasks] = {};
   alignas(64) std::atomic<int> done_{0};  // tasks finished of the current job
   alignas(64) std::atomic<unsigned> generation_{0};
   std::atomic<bool> stop_{false};
