@@ -1,5 +1,6 @@
 #include "core/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -158,6 +159,9 @@ std::vector<Simulation::ParticleRow> Simulation::particle_rows() const {
   std::vector<ParticleRow> rows(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     rows[i] = {p.id[i], p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.radius[i], p.size_class[i]};
+  // memory order is cell order (the list rebuild sorts particles for locality); users and
+  // outputs (particles.csv, VTK) get them by id, the same order at every sample
+  std::sort(rows.begin(), rows.end(), [](const ParticleRow& a, const ParticleRow& b) { return a.id < b.id; });
   return rows;
 }
 

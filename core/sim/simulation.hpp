@@ -116,7 +116,7 @@ class Simulation {
   void load_state(const std::filesystem::path& path, const std::string& scene_text);
 
   // Per-particle state (ids, positions, velocities, angular velocities), for particles.csv
-  // and the VTK dumps
+  // and the VTK dumps, ordered by id (memory order is the list rebuild's cell order)
   struct ParticleRow {
     std::uint32_t id;
     double x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, wx_rps, wy_rps, wz_rps, radius_m;

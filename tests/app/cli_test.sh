@@ -268,8 +268,9 @@ report_sweep)
   ;;
 sweep_interrupt)
   # Ctrl-C: each running child gets one SIGINT and writes its partial outputs; nothing new starts
+  # (600 s simulated: no child can finish before the signal, however fast the machine)
   "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,28,36 --seeds 2 -j 2 --out si \
-    --set time.duration_s=2 >out.txt 2>err.txt &
+    --set time.duration_s=600 >out.txt 2>err.txt &
   pid=$!
   for _ in $(seq 100); do [ -s "si/frequency_hz=20/seed-2/timeseries.csv" ] && break; sleep 0.1; done
   sleep 0.3
