@@ -24,6 +24,12 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(SIEVELAB_SANITIZE)
   add_compile_options(-fsanitize=${SIEVELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SIEVELAB_SANITIZE})
+  # GCC 12's -Wmaybe-uninitialized misfires on std::optional and std::regex internals once ASan
+  # instruments them (inside libstdc++ headers). The Release build, uninstrumented, keeps the
+  # warning on and is free of it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
