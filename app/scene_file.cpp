@@ -52,11 +52,27 @@ std::string type_name(const toml::node& node) {
   }
 }
 
-// The value as TOML writes it, shortened for a one-line message.
-std::string value_text(const toml::node& node) {
+// The value as TOML would write it. Arrays and tables are written here, element by element:
+// toml++ 3.3's formatter, sizing an array for line wrapping, casts log10 of a float below 1 to
+// size_t (negative: undefined behaviour, found by the fuzz target under clang's UBSan).
+std::string node_text(const toml::node& node) {
+  if (const toml::array* array = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      if (i) out += ", ";
+      out += node_text(*array->get(i));
+    }
+    return out + "]";
+  }
+  if (node.is_table()) return "{...}";
   std::ostringstream text;
-  node.visit([&](const auto& v) { text << v; });
-  std::string s = text.str();
+  node.visit([&](const auto& v) { text << v; });  // a scalar: no formatter sizing involved
+  return text.str();
+}
+
+// The value, shortened for a one-line message.
+std::string value_text(const toml::node& node) {
+  std::string s = node_text(node);
   std::replace(s.begin(), s.end(), '\n', ' ');
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
