@@ -17,9 +17,14 @@ endif()
 # corpus; the presets and the test scenes seed it. Label "fuzz".
 if(TARGET scene_parser_fuzz)
   set(SIEVELAB_FUZZ_SECONDS 60 CACHE STRING "seconds of the bounded fuzz run under ctest")
+  # CI fixes the seed and the number of inputs (-DSIEVELAB_FUZZ_SEED=1 -DSIEVELAB_FUZZ_RUNS=N) so
+  # that a run that passed here passes there; seed 0 and runs -1: random, bounded by time only.
+  set(SIEVELAB_FUZZ_SEED 0 CACHE STRING "libFuzzer -seed (0: random)")
+  set(SIEVELAB_FUZZ_RUNS -1 CACHE STRING "libFuzzer -runs (-1: unbounded, time only)")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME fuzz.scene_parser
-           COMMAND scene_parser_fuzz -max_total_time=${SIEVELAB_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+           COMMAND scene_parser_fuzz -max_total_time=${SIEVELAB_FUZZ_SECONDS} -seed=${SIEVELAB_FUZZ_SEED}
+                   -runs=${SIEVELAB_FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048
                    ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/assets/scenes
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds)
   set_tests_properties(fuzz.scene_parser PROPERTIES LABELS fuzz TIMEOUT 600)
