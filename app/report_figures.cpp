@@ -12,11 +12,6 @@
 
 namespace sievelab {
 
-// Sizes that keep each PNG well under 200 KB.
-constexpr int kPlotWidthPx = 900, kPlotHeightPx = 560;
-constexpr int kObliqueWidthPx = 800, kObliqueHeightPx = 450;
-constexpr int kTopSizePx = 360;
-
 bool report_can_render() {
 #if defined(SIEVELAB_HAVE_RENDER)
   return true;
@@ -26,6 +21,11 @@ bool report_can_render() {
 }
 
 #if defined(SIEVELAB_HAVE_RENDER)
+
+// Sizes that keep each PNG well under 200 KB.
+constexpr int kPlotWidthPx = 900, kPlotHeightPx = 560;
+constexpr int kObliqueWidthPx = 800, kObliqueHeightPx = 450;
+constexpr int kTopSizePx = 360;
 
 bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantity, const std::string& title,
                      const std::string& path, std::string* error) {
