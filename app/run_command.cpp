@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "app/csv_outputs.hpp"
+#include "app/interrupt_guard.hpp"
 #include "app/presets.hpp"
 #include "app/progress.hpp"
 #include "app/run_resume.hpp"
@@ -32,32 +33,6 @@ const std::vector<std::string>& run_output_files() {
 }
 
 namespace {
-
-// Ctrl-C asks the loop to stop between two steps; the outputs are then closed properly.
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_interrupted.store(false);
-    struct sigaction action {};
-    action.sa_handler = on_interrupt;
-    action.sa_flags = SA_RESETHAND;  // a second Ctrl-C kills at once (e.g. during a long settle)
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -318,7 +293,7 @@ int run_command(const RunOptions& options) {
     summary.state_hash = hex_hash(sim->state_hash());
     summary.samples = sim->snapshot().curve.size();
   };
-  InterruptGuard interrupt_guard;
+  InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
   try {
     if (options.resume) cut_outputs_to(dir, sim->time_s());
     else prepare_out_dir(dir);

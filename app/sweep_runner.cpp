@@ -13,33 +13,11 @@
 #include <filesystem>
 #include <map>
 
+#include "app/interrupt_guard.hpp"
+
 namespace sievelab {
 
 namespace {
-
-std::atomic<bool> g_sweep_interrupted{false};
-extern "C" void on_sweep_interrupt(int) { g_sweep_interrupted.store(true); }
-
-class SweepSignalGuard {
- public:
-  SweepSignalGuard() {
-    g_sweep_interrupted.store(false);
-    struct sigaction action {};
-    action.sa_handler = on_sweep_interrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~SweepSignalGuard() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  SweepSignalGuard(const SweepSignalGuard&) = delete;
-  SweepSignalGuard& operator=(const SweepSignalGuard&) = delete;
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-};
 
 using Clock = std::chrono::steady_clock;
 
@@ -87,7 +65,7 @@ std::vector<JobResult> run_jobs(const std::vector<SweepJob>& jobs, const RunnerS
   std::map<pid_t, std::size_t> running;
   std::map<std::size_t, Clock::time_point> started;
   std::size_t next = 0, finished = 0;
-  SweepSignalGuard guard;
+  InterruptGuard guard(InterruptGuard::Second::ignored);
   bool forwarded = false;
   const auto report = [&](std::size_t i) {
     ++finished;
@@ -98,7 +76,7 @@ std::vector<JobResult> run_jobs(const std::vector<SweepJob>& jobs, const RunnerS
     std::fflush(stdout);
   };
   while (true) {
-    const bool stop = g_sweep_interrupted.load();
+    const bool stop = g_interrupted.load();
     if (stop && !forwarded) {  // one SIGINT each: they write their partial outputs
       for (const auto& [pid, i] : running) kill(pid, SIGINT);
       forwarded = true;
@@ -143,7 +121,7 @@ std::vector<JobResult> run_jobs(const std::vector<SweepJob>& jobs, const RunnerS
   }
   for (JobResult& r : results)
     if (r.state == JobResult::State::pending) r.state = JobResult::State::not_started;
-  interrupted = g_sweep_interrupted.load();
+  interrupted = g_interrupted.load();
   return results;
 }
 
