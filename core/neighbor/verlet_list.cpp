@@ -6,12 +6,6 @@
 
 namespace sievelab {
 
-namespace {
-inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-}  // namespace
 
 int block_count(std::size_t n) {
   const std::size_t extra = n / 16384;
@@ -20,7 +14,7 @@ int block_count(std::size_t n) {
 
 void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
   VerletList::Scratch& sc = list.scratch;
-  // 1. remember the history of the pairs in contact, by id
+  // 1. remember the history of the pairs in contact, by their particles
   // (counted first: the held pairs are the largest scratch of a rebuild, no growth slack)
   std::size_t held = 0;
   for (std::size_t k = 0; k < list.owner.size(); ++k) {
@@ -31,13 +25,8 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
   sc.old.reserve(held);
   for (std::size_t k = 0; k < list.owner.size(); ++k) {
     const double* s = &list.xi[3 * k];
-    if (s[0] != 0 || s[1] != 0 || s[2] != 0)
-      sc.old.push_back({pair_key(p.id[list.owner[k]], p.id[list.partner[k]]), {s[0], s[1], s[2]}});
+    if (s[0] != 0 || s[1] != 0 || s[2] != 0) sc.old.push_back({list.owner[k], list.partner[k], {s[0], s[1], s[2]}});
   }
-  // (keys are unique: one entry per pair)
-  std::sort(sc.old.begin(), sc.old.end(), [](const VerletList::Scratch::Held& a, const VerletList::Scratch::Held& b) {
-    return a.key < b.key;
-  });
 
   // 2. sort the living particles by cell
   const std::size_t n_all = p.size();
@@ -84,12 +73,17 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
   sc.order.resize(living.size());
   sc.fill.assign(sc.cell_start.begin(), sc.cell_start.end() - 1);
   for (std::size_t k = 0; k < living.size(); ++k) sc.order[sc.fill[sc.cell_index[k]]++] = living[k];
+  constexpr std::uint32_t kGone = ~std::uint32_t{0};
+  sc.renumber.assign(n_all, kGone);
+  for (std::size_t k = 0; k < sc.order.size(); ++k) sc.renumber[sc.order[k]] = static_cast<std::uint32_t>(k);
   p.reorder(sc.order);
   alive.assign(p.size(), 1);
   const std::size_t n = p.size();
 
-  // 3. pairs i < j within r_i + r_j + skin, scanning the 27 cells around i's; the cells are
-  // visited in increasing index order, so each owner's partners come out sorted
+  // 3. pairs i < j within r_i + r_j + skin, scanning the cells around i's; the cells are
+  // visited in increasing index order, so each owner's partners come out sorted. Particles are
+  // sorted by cell, so a partner j > i lies in i's cell or a later one: the 13 neighbour cells
+  // that come earlier (lexicographically lower offsets) are skipped.
   list.offset.assign(n + 1, 0);
   // room for the last build's pairs and an eighth more: a list that grows a little reallocates
   // once to a little more, not to twice its size
@@ -104,6 +98,7 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy)
         for (long dz = -1; dz <= 1; ++dz) {
+          if (dx < 0 || (dx == 0 && (dy < 0 || (dy == 0 && dz < 0)))) continue;
           const long cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
           if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2]) continue;
           const std::size_t cc = static_cast<std::size_t>((cx * dims[1] + cy) * dims[2] + cz);
@@ -155,16 +150,18 @@ void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>
   // 5. carry the history over
   list.xi.assign(3 * np, 0.0);
   list.touching.assign(np, 0);
-  if (!sc.old.empty()) {
-    for (std::size_t k = 0; k < np; ++k) {
-      const std::uint64_t key = pair_key(p.id[list.owner[k]], p.id[list.partner[k]]);
-      auto it = std::lower_bound(sc.old.begin(), sc.old.end(), key,
-                                 [](const VerletList::Scratch::Held& h, std::uint64_t v) { return h.key < v; });
-      if (it != sc.old.end() && it->key == key) {
-        for (int d = 0; d < 3; ++d) list.xi[3 * k + d] = it->xi[d];
-        list.touching[k] = 1;
-      }
-    }
+  for (const VerletList::Scratch::Held& h : sc.old) {
+    // the same two particles under their new numbers: the pair, if still in the list, is in
+    // the smaller one's row, whose partners are sorted
+    std::uint32_t a = sc.renumber[h.owner], b = sc.renumber[h.partner];
+    if (a == kGone || b == kGone) continue;
+    if (a > b) std::swap(a, b);
+    const auto first = list.partner.begin() + list.offset[a], last = list.partner.begin() + list.offset[a + 1];
+    const auto it = std::lower_bound(first, last, b);
+    if (it == last || *it != b) continue;
+    const std::size_t k = static_cast<std::size_t>(it - list.partner.begin());
+    for (int d = 0; d < 3; ++d) list.xi[3 * k + d] = h.xi[d];
+    list.touching[k] = 1;
   }
   for (std::size_t i = 0; i < n; ++i) { p.x0[i] = p.x[i]; p.y0[i] = p.y[i]; p.z0[i] = p.z[i]; }
   ++list.builds;

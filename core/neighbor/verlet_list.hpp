@@ -2,7 +2,7 @@
 // r_i + r_j + skin); it is rebuilt when some particle has moved more than skin/2 since the
 // last build, so no contact is missed in between. At each build the particles are sorted by
 // cell (memory locality) and sieved ones are dropped; the tangential history of every pair in
-// contact is carried over by the particles' stable ids.
+// contact is carried over to the same two particles (renumbered by the sort).
 //
 // Blocks (for a force pass that is the same on any number of threads): the sorted particles
 // are cut into a fixed number of contiguous blocks, chosen from the particle count alone.
@@ -41,11 +41,12 @@ struct VerletList {
   // work space of the rebuild, kept so that a rebuild allocates nothing once warm
   struct Scratch {
     struct Held {
-      std::uint64_t key;  // the pair by ids
+      std::uint32_t owner, partner;  // the pair by its particles' indices before the rebuild
       double xi[3];
     };
-    std::vector<Held> old;  // the pairs with a history, by key
+    std::vector<Held> old;  // the pairs with a history
     std::vector<std::uint32_t> living, cell_start, cell_index, order, fill;
+    std::vector<std::uint32_t> renumber;  // (particles before the rebuild) new index, or kGone
   } scratch;
 
   std::size_t pairs() const { return owner.size(); }

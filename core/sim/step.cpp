@@ -22,6 +22,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/mesh/mesh_features.hpp"
@@ -174,6 +175,25 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
   }
 }
 
+// v += h f / m over [begin, end) for one component; x += dt v likewise. One quantity per loop:
+// two or three arrays, which the compiler vectorises (a loop over all twenty would not be).
+inline void kick(double* __restrict v, const double* __restrict f, const double* __restrict inv_m, double h,
+                 std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) v[i] += h * f[i] * inv_m[i];
+}
+inline void drift(double* __restrict x, const double* __restrict v, double dt, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) x[i] += dt * v[i];
+}
+// Half a kick of particles [begin, end): velocities and angular velocities.
+inline void half_kick(const View& p, double h, std::size_t begin, std::size_t end) {
+  kick(p.vx, p.fx, p.inv_mass, h, begin, end);
+  kick(p.vy, p.fy, p.inv_mass, h, begin, end);
+  kick(p.vz, p.fz, p.inv_mass, h, begin, end);
+  kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
+  kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
+  kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
+}
+
 // Walls, shutter, planes and mesh of one particle, in a fixed order. Mesh kind, column and
 // planes are template parameters: a scene without them has no code for them here.
 template <int Kind, bool Column, bool Planes>
@@ -247,20 +267,22 @@ template <int Kind, bool Column, bool Planes>
 
   // 1. every particle's sums start with the cross pairs it is the partner of (owner order)
   for (std::uint32_t q = begin; q < end; ++q) {
-    Vec3 f(0, 0, 0), t(0, 0, 0);
+    // (plain scalars, not Eigen 3-vectors: a Vec3 temporary goes through the stack as two 8-byte
+    // stores read back by one 16-byte load, which the store buffer cannot forward)
+    double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
     double dissipated = 0, elastic = 0;
     const double r = v.radius[q];
     for (std::uint32_t s = cross_in_offset[q]; s < cross_in_offset[q + 1]; ++s) {
       const std::uint32_t slot = cross_in[s];
       if (!v.touching[cross_pair[slot]]) continue;
       const double* o = cross + 8 * static_cast<std::size_t>(slot);
-      f -= Vec3(o[0], o[1], o[2]);
-      t -= r * Vec3(o[3], o[4], o[5]);
+      f0 -= o[0]; f1 -= o[1]; f2 -= o[2];
+      t0 -= r * o[3]; t1 -= r * o[4]; t2 -= r * o[5];
       dissipated += o[6];
       elastic += o[7];
     }
-    v.fx[q] = f.x(); v.fy[q] = f.y(); v.fz[q] = f.z();
-    v.tx[q] = t.x(); v.ty[q] = t.y(); v.tz[q] = t.z();
+    v.fx[q] = f0; v.fy[q] = f1; v.fz[q] = f2;
+    v.tx[q] = t0; v.ty[q] = t1; v.tz[q] = t2;
     dissipated_sum[q] = dissipated;
     elastic_sum[q] = elastic;
   }
@@ -268,7 +290,7 @@ template <int Kind, bool Column, bool Planes>
   WallHit hits[kMaxHits];
   for (std::uint32_t i = begin; i < end; ++i) {
     const double r = v.radius[i];
-    Vec3 f(v.fx[i], v.fy[i], v.fz[i]), t(v.tx[i], v.ty[i], v.tz[i]);
+    double f0 = v.fx[i], f1 = v.fy[i], f2 = v.fz[i], t0 = v.tx[i], t1 = v.ty[i], t2 = v.tz[i];
     double dissipated = dissipated_sum[i], elastic = elastic_sum[i], work = 0;
     // 2. pairs inside the block: into i here, into j (a later particle) in memory
     for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
@@ -277,8 +299,8 @@ template <int Kind, bool Column, bool Planes>
       if (!pair_contact(v, plaw, constants.get(k), dt, i, j, k, pr)) continue;
       const double* fc = pr.c.force;
       const double half_dissipated = 0.5 * pr.c.dissipated_j, half_elastic = 0.5 * pr.c.elastic_j;
-      f += Vec3(fc[0], fc[1], fc[2]);
-      t -= r * Vec3(pr.nt[0], pr.nt[1], pr.nt[2]);
+      f0 += fc[0]; f1 += fc[1]; f2 += fc[2];
+      t0 -= r * pr.nt[0]; t1 -= r * pr.nt[1]; t2 -= r * pr.nt[2];
       dissipated += half_dissipated;
       elastic += half_elastic;
       v.fx[j] -= fc[0]; v.fy[j] -= fc[1]; v.fz[j] -= fc[2];
@@ -293,13 +315,13 @@ template <int Kind, bool Column, bool Planes>
     for (std::uint32_t k = v.cross_begin[i]; k < v.offset[i + 1]; ++k, ++slot) {
       if (!v.touching[k]) continue;
       const double* o = cross + 8 * static_cast<std::size_t>(slot);
-      f += Vec3(o[0], o[1], o[2]);
-      t -= r * Vec3(o[3], o[4], o[5]);
+      f0 += o[0]; f1 += o[1]; f2 += o[2];
+      t0 -= r * o[3]; t1 -= r * o[4]; t2 -= r * o[5];
       dissipated += o[6];
       elastic += o[7];
     }
     // 4. gravity, walls, mesh
-    f.z() -= v.mass[i] * pc.g;
+    f2 -= v.mass[i] * pc.g;
     const int nh = wall_hits<Kind, Column, Planes>(w.model, v, pc, i, hits);
     if (nh > 0 || v.wall_live[i]) {
       // The used slots are kept first (wall_live: their count, or a bound on where they are):
@@ -330,8 +352,9 @@ template <int Kind, bool Column, bool Planes>
         const Vec3 v_rel = vel - r * omega.cross(hit.normal) - v_wall;
         const ContactForce c = hertz_mindlin(wlaw, hit.overlap_m, hit.r_eff_m, v.mass[i], hit.normal, v_rel, xi, dt);
         if (wslot) { wslot->xi[0] = xi.x(); wslot->xi[1] = xi.y(); wslot->xi[2] = xi.z(); }
-        f += c.force;
-        t -= r * hit.normal.cross(c.tangential);
+        const Vec3 torque = r * hit.normal.cross(c.tangential);
+        f0 += c.force.x(); f1 += c.force.y(); f2 += c.force.z();
+        t0 -= torque.x(); t1 -= torque.y(); t2 -= torque.z();
         dissipated += c.dissipated_j;
         elastic += c.elastic_j;
         work += c.force.dot(v_wall) * dt;  // power the moving wall puts into the particle
@@ -339,28 +362,28 @@ template <int Kind, bool Column, bool Planes>
       }
       v.wall_live[i] = static_cast<std::uint8_t>(used);
     }
-    v.fx[i] = f.x(); v.fy[i] = f.y(); v.fz[i] = f.z();
-    v.tx[i] = t.x(); v.ty[i] = t.y(); v.tz[i] = t.z();
+    v.fx[i] = f0; v.fy[i] = f1; v.fz[i] = f2;
+    v.tx[i] = t0; v.ty[i] = t1; v.tz[i] = t2;
     elastic_sum[i] = elastic;
     v.dissipated[i] += dissipated;
     v.work_in[i] += work;
-    if (!pc.kick) continue;
-    // 5. the second half kick: i's force is final
-    v.vx[i] += h * v.fx[i] * v.inv_mass[i];
-    v.vy[i] += h * v.fy[i] * v.inv_mass[i];
-    v.vz[i] += h * v.fz[i] * v.inv_mass[i];
-    v.wx[i] += h * v.tx[i] * v.inv_inertia[i];
-    v.wy[i] += h * v.ty[i] * v.inv_inertia[i];
-    v.wz[i] += h * v.tz[i] * v.inv_inertia[i];
-    // 6. the sieve's cases, flagged for the serial pass (sieve()) that acts on them
-    const double zi = v.z[i];
-    bool flag = zi > w.model.domain_top_m || zi < w.model.domain_bottom_m || zi + r < pc.below;
+  }
+  if (!pc.kick) return;
+  // 5. the second half kick, in a loop of its own (vectorised, see kick): no pair of this pass
+  // reads a velocity once its owner is done, so kicking each particle there or here is the same
+  half_kick(v, h, begin, end);
+  // 6. the sieve's cases, flagged for the serial pass (sieve()) that acts on them
+  const double top = w.model.domain_top_m, bottom = w.model.domain_bottom_m;
+  bool flag = false;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const double zi = v.z[i], r = v.radius[i];
+    flag |= (zi > top) | (zi < bottom) | (zi + r < pc.below);
     if (Column && (Kind != kAnyKind || w.model.column)) {
       const double lim = w.model.column_radius_m + 0.5 * r;
-      flag = flag || v.x[i] * v.x[i] + v.y[i] * v.y[i] > lim * lim * (1 - 1e-9);
+      flag |= v.x[i] * v.x[i] + v.y[i] * v.y[i] > lim * lim * (1 - 1e-9);
     }
-    guard.sieve_flag = guard.sieve_flag || flag;
   }
+  guard.sieve_flag = guard.sieve_flag || flag;
 }
 
 using BlockPass = void (*)(World&, const PassConstants&, int, Guard&);
@@ -488,25 +511,31 @@ void kick_drift(World& w, Guard& guard) {
   w.pool->run_tasks(blocks, [&](int b) {
     const std::uint32_t begin = list.block_start[b], end = list.block_start[b + 1];
     const View p = view_of(particles, w.state.neighbours);
+    half_kick(p, h, begin, end);
+    drift(p.x, p.vx, dt, begin, end);
+    drift(p.y, p.vy, dt, begin, end);
+    drift(p.z, p.vz, dt, begin, end);
+    // the largest displacement since the list was built; whether all is finite (|x| <= max is
+    // false for inf and NaN), without a branch per particle
     const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
-    const std::uint32_t* __restrict id = particles.id.data();
-    Guard local;  // (see force_passes)
+    constexpr double kLargest = std::numeric_limits<double>::max();
+    double max_d2 = 0;
+    bool finite = true;
     for (std::size_t i = begin; i < end; ++i) {
-      p.vx[i] += h * p.fx[i] * p.inv_mass[i];
-      p.vy[i] += h * p.fy[i] * p.inv_mass[i];
-      p.vz[i] += h * p.fz[i] * p.inv_mass[i];
-      p.wx[i] += h * p.tx[i] * p.inv_inertia[i];
-      p.wy[i] += h * p.ty[i] * p.inv_inertia[i];
-      p.wz[i] += h * p.tz[i] * p.inv_inertia[i];
-      p.x[i] += dt * p.vx[i];
-      p.y[i] += dt * p.vy[i];
-      p.z[i] += dt * p.vz[i];
       const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      if (!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) {
-        if (local.nan_id < 0 || id[i] < local.nan_id) local.nan_id = id[i];
-      } else if (d2 > local.max_disp2) {
-        local.max_disp2 = d2;
+      finite &= (std::abs(d2) <= kLargest) & (std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest);
+      max_d2 = d2 > max_d2 ? d2 : max_d2;
+    }
+    Guard local;  // (see force_passes)
+    local.max_disp2 = max_d2;
+    if (!finite) {  // the first (lowest id) particle that is not finite; the step stops
+      const std::uint32_t* __restrict id = particles.id.data();
+      for (std::size_t i = begin; i < end; ++i) {
+        const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if ((!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) && (local.nan_id < 0 || id[i] < local.nan_id))
+          local.nan_id = id[i];
       }
     }
     parts[b] = local;
