@@ -175,14 +175,19 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
   }
 }
 
-// v += h f / m over [begin, end) for one component; x += dt v likewise. One quantity per loop:
-// two or three arrays, which the compiler vectorises (a loop over all twenty would not be).
+// v += h f / m over [begin, end) for one component. One quantity per loop: a few arrays, which
+// the compiler vectorises (a loop over all twenty would not be).
 inline void kick(double* __restrict v, const double* __restrict f, const double* __restrict inv_m, double h,
                  std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) v[i] += h * f[i] * inv_m[i];
 }
-inline void drift(double* __restrict x, const double* __restrict v, double dt, std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) x[i] += dt * v[i];
+// Both for one component of the translation: v += h f / m, then x += dt v.
+inline void kick_and_drift(double* __restrict v, double* __restrict x, const double* __restrict f,
+                           const double* __restrict inv_m, double h, double dt, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    v[i] += h * f[i] * inv_m[i];
+    x[i] += dt * v[i];
+  }
 }
 // Half a kick of particles [begin, end): velocities and angular velocities.
 inline void half_kick(const View& p, double h, std::size_t begin, std::size_t end) {
@@ -511,10 +516,12 @@ void kick_drift(World& w, Guard& guard) {
   w.pool->run_tasks(blocks, [&](int b) {
     const std::uint32_t begin = list.block_start[b], end = list.block_start[b + 1];
     const View p = view_of(particles, w.state.neighbours);
-    half_kick(p, h, begin, end);
-    drift(p.x, p.vx, dt, begin, end);
-    drift(p.y, p.vy, dt, begin, end);
-    drift(p.z, p.vz, dt, begin, end);
+    kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end);
+    kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end);
+    kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end);
+    kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
+    kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
+    kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
     // the largest displacement since the list was built; whether all is finite (|x| <= max is
     // false for inf and NaN), without a branch per particle
     const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
