@@ -1,11 +1,16 @@
-# Benchmarks (issue 7), off by default (SIEVELAB_BUILD_BENCH). Two executables:
-#   sievelab_bench_step  Google Benchmark of the step: particle-steps/s per scene, N, threads
-#   sievelab_step_probe  one timed run in the peers' result-line format (bench/run_bench.sh)
+# Benchmarks (issue 7), off by default (SIEVELAB_BUILD_BENCH). Three executables:
+#   sievelab_bench_step   Google Benchmark of the step: particle-steps/s per scene, N, threads
+#   sievelab_step_probe   one timed run in the peers' result-line format (bench/run_bench.sh)
+#   sievelab_split_probe  what two cores pay for splitting contiguous arrays (no simulator)
 add_library(sievelab_bench_scene STATIC bench_scene.cpp)
 target_link_libraries(sievelab_bench_scene PUBLIC sievelab_core)
 
 add_executable(sievelab_step_probe step_probe.cpp)
 target_link_libraries(sievelab_step_probe PRIVATE sievelab_bench_scene)
+
+add_executable(sievelab_split_probe split_probe.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(sievelab_split_probe PRIVATE Threads::Threads)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

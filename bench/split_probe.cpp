@@ -1,0 +1,153 @@
+// sievelab_split_probe: what two cores pay for sharing contiguous arrays, without the simulator.
+//
+// Two threads each update their own part of 15 arrays of N doubles (a kick-and-drift loop like
+// the step's pass A), and meet at a spin barrier after every pass, as the step's blocks do. The
+// only difference between the layouts is where the two parts lie in memory:
+//   halves    one allocation per array; thread 0 takes [0, N/2), thread 1 [N/2, N): the step's
+//             layout (its blocks are contiguous index ranges of every particle array)
+//   gapped    the same, with G unused doubles between the halves and after each array's end
+//   separate  each thread its own allocations (which the heap puts side by side)
+// and, as the yardstick, one thread updating its half alone. It prints microseconds per pass
+// per thread (median over --reps runs of the mean over the passes). On the project's VM (2 vCPUs
+// of an AMD EPYC, Zen 5), N = 844: alone 1.64 us, halves 2.93 / 2.82, separate 2.84 / 2.72,
+// gapped 2.06 with G = 64 (512 B), 1.65 / 1.80 with 256, 1.68 / 1.54 with 512 (4 KiB): the
+// cores' hardware prefetchers run kilobytes past what a thread touches, into the other core's
+// part, and each such line then has to move back. At N = 8,440 the same costs 10-20 %.
+//   sievelab_split_probe [--n 844] [--gap 512] [--passes 200000] [--reps 3]
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr int kArrays = 15;
+using Clock = std::chrono::steady_clock;
+
+// the update of one part [begin, end) of the arrays a[0..14]: three kicks, three drifts, the
+// largest displacement (returned, so that nothing is optimised away)
+double pass(double* const* a, std::size_t begin, std::size_t end) {
+  double largest = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    a[3][i] += 0.5e-5 * a[0][i] * a[6][i];
+    a[4][i] += 0.5e-5 * a[1][i] * a[6][i];
+    a[5][i] += 0.5e-5 * a[2][i] * a[6][i];
+    a[7][i] += 1e-5 * a[3][i];
+    a[8][i] += 1e-5 * a[4][i];
+    a[9][i] += 1e-5 * a[5][i];
+    const double dx = a[7][i] - a[10][i], dy = a[8][i] - a[11][i], dz = a[9][i] - a[12][i];
+    largest = std::max(largest, dx * dx + dy * dy + dz * dz);
+  }
+  return largest;
+}
+
+struct Part {
+  double* a[kArrays];
+  std::size_t begin, end;
+};
+
+// Allocates the arrays of one layout; returns each thread's part.
+std::vector<Part> layout(const std::string& kind, std::size_t n, std::size_t gap, std::vector<std::vector<double>>& store) {
+  std::vector<Part> parts(2);
+  const std::size_t half = n / 2;
+  store.reserve(2 * kArrays);  // (the data pointers taken below stay valid either way)
+  for (int k = 0; k < kArrays; ++k) {
+    if (kind == "separate") {
+      for (int t = 0; t < 2; ++t) {
+        store.emplace_back(half, 1e-3 * k);
+        parts[t].a[k] = store.back().data();
+      }
+    } else {
+      const std::size_t g = kind == "gapped" ? gap : 0;
+      store.emplace_back(n + 2 * g, 1e-3 * k);
+      parts[0].a[k] = parts[1].a[k] = store.back().data();
+    }
+  }
+  const std::size_t g = kind == "gapped" ? gap : 0;
+  parts[0].begin = 0;
+  parts[0].end = half;
+  parts[1].begin = kind == "separate" ? 0 : half + g;
+  parts[1].end = kind == "separate" ? half : n + g;
+  return parts;
+}
+
+// Mean microseconds per pass of each thread; threads = 1 runs thread 0's part alone.
+std::vector<double> run(const std::vector<Part>& parts, int threads, long passes) {
+  std::atomic<long> go{0}, done{0};
+  std::vector<double> seconds(2, 0.0);
+  double sink = 0;
+  std::thread worker;
+  if (threads == 2)
+    worker = std::thread([&] {
+      double s = 0;
+      for (long p = 1; p <= passes; ++p) {
+        while (go.load(std::memory_order_acquire) < p) {}
+        const auto t0 = Clock::now();
+        s += pass(parts[1].a, parts[1].begin, parts[1].end);
+        seconds[1] += std::chrono::duration<double>(Clock::now() - t0).count();
+        done.fetch_add(1, std::memory_order_acq_rel);
+      }
+      if (s < 0) std::printf("%g\n", s);
+    });
+  for (long p = 1; p <= passes; ++p) {
+    go.store(p, std::memory_order_release);
+    const auto t0 = Clock::now();
+    sink += pass(parts[0].a, parts[0].begin, parts[0].end);
+    seconds[0] += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (threads == 2)
+      while (done.load(std::memory_order_acquire) < p) {}
+  }
+  if (worker.joinable()) worker.join();
+  if (sink < 0) std::printf("%g\n", sink);
+  return {seconds[0] / passes * 1e6, seconds[1] / passes * 1e6};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t n = 844, gap = 512;
+  long passes = 200000;
+  int reps = 3;
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    if (a + 1 >= argc) {
+      std::fprintf(stderr, "usage: %s [--n N] [--gap G] [--passes P] [--reps R]\n", argv[0]);
+      return 2;
+    }
+    const char* v = argv[++a];
+    if (k == "--n") n = std::strtoul(v, nullptr, 10);
+    else if (k == "--gap") gap = std::strtoul(v, nullptr, 10);
+    else if (k == "--passes") passes = std::strtol(v, nullptr, 10);
+    else if (k == "--reps") reps = std::atoi(v);
+    else { std::fprintf(stderr, "unknown option '%s'\n", k.c_str()); return 2; }
+  }
+  if (n < 2 || passes < 1 || reps < 1) { std::fprintf(stderr, "--n >= 2, --passes >= 1, --reps >= 1\n"); return 2; }
+  std::printf("N = %zu doubles per array (%d arrays), gap %zu doubles, %ld passes, median of %d runs\n", n, kArrays,
+              gap, passes, reps);
+  std::printf("%-28s %14s %14s\n", "layout", "thread 0 us", "thread 1 us");
+  struct Case { const char* name; const char* kind; int threads; };
+  for (const Case c : {Case{"one thread, its half alone", "halves", 1}, Case{"halves (the step's layout)", "halves", 2},
+                       Case{"gapped", "gapped", 2}, Case{"separate", "separate", 2}}) {
+    std::vector<double> t0, t1;
+    for (int r = 0; r < reps; ++r) {
+      std::vector<std::vector<double>> store;
+      const std::vector<Part> parts = layout(c.kind, n, gap, store);
+      const std::vector<double> us = run(parts, c.threads, passes);
+      t0.push_back(us[0]);
+      t1.push_back(us[1]);
+    }
+    if (c.threads == 1) std::printf("%-28s %14.2f %14s\n", c.name, median(t0), "-");
+    else std::printf("%-28s %14.2f %14.2f\n", c.name, median(t0), median(t1));
+  }
+  return 0;
+}
