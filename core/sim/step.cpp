@@ -262,7 +262,7 @@ template <int Kind, bool Column, bool Planes>
   const std::uint32_t begin = list.block_start[block], end = list.block_start[block + 1];
   const double* cross = w.cross_out.data();
   double* __restrict elastic_sum = w.elastic.data();
-  double* __restrict dissipated_sum = w.dissipated_step.data();
+  World::PairSums* __restrict sums = w.pair_sums.data();
   const View v = view_of(p, list);
   const PairTable constants = pair_table(w);
   WallHistory* __restrict wall = p.wall.data();
@@ -286,17 +286,15 @@ template <int Kind, bool Column, bool Planes>
       dissipated += o[6];
       elastic += o[7];
     }
-    v.fx[q] = f0; v.fy[q] = f1; v.fz[q] = f2;
-    v.tx[q] = t0; v.ty[q] = t1; v.tz[q] = t2;
-    dissipated_sum[q] = dissipated;
-    elastic_sum[q] = elastic;
+    sums[q] = {f0, f1, f2, t0, t1, t2, dissipated, elastic};
   }
 
   WallHit hits[kMaxHits];
   for (std::uint32_t i = begin; i < end; ++i) {
     const double r = v.radius[i];
-    double f0 = v.fx[i], f1 = v.fy[i], f2 = v.fz[i], t0 = v.tx[i], t1 = v.ty[i], t2 = v.tz[i];
-    double dissipated = dissipated_sum[i], elastic = elastic_sum[i], work = 0;
+    const World::PairSums& own = sums[i];
+    double f0 = own.f0, f1 = own.f1, f2 = own.f2, t0 = own.t0, t1 = own.t1, t2 = own.t2;
+    double dissipated = own.dissipated, elastic = own.elastic, work = 0;
     // 2. pairs inside the block: into i here, into j (a later particle) in memory
     for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
       const std::uint32_t j = v.partner[k];
@@ -308,11 +306,12 @@ template <int Kind, bool Column, bool Planes>
       t0 -= r * pr.nt[0]; t1 -= r * pr.nt[1]; t2 -= r * pr.nt[2];
       dissipated += half_dissipated;
       elastic += half_elastic;
-      v.fx[j] -= fc[0]; v.fy[j] -= fc[1]; v.fz[j] -= fc[2];
+      World::PairSums& partner = sums[j];
+      partner.f0 -= fc[0]; partner.f1 -= fc[1]; partner.f2 -= fc[2];
       const double rj = v.radius[j];
-      v.tx[j] -= rj * pr.nt[0]; v.ty[j] -= rj * pr.nt[1]; v.tz[j] -= rj * pr.nt[2];
-      dissipated_sum[j] += half_dissipated;
-      elastic_sum[j] += half_elastic;
+      partner.t0 -= rj * pr.nt[0]; partner.t1 -= rj * pr.nt[1]; partner.t2 -= rj * pr.nt[2];
+      partner.dissipated += half_dissipated;
+      partner.elastic += half_elastic;
       note_overlap(guard, pr.overlap / std::min(r, rj), id[i]);
     }
     // 3. its cross pairs, from the slots pass B filled
@@ -421,7 +420,7 @@ void force_passes(World& w, Guard& guard, bool kick) {
   const std::size_t n = s.particles.size();
   w.cross_out.resize(8 * list.cross_pairs());
   w.elastic.resize(n);
-  w.dissipated_step.resize(n);
+  w.pair_sums.resize(n);
   if (s.particles.wall_live.size() != n) s.particles.wall_live.assign(n, kWallSlots);
   if (w.constants_build != list.builds || w.pair_kind.size() != list.pairs()) {
     // once per list build: what each pair's contact needs that only the pair decides. Kinds of
