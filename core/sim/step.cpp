@@ -109,6 +109,11 @@ PairTable pair_table(const World& w) {
   return {w.species_count > 0 ? w.species_pairs.data() : w.pair_constants.data(), w.pair_kind.data()};
 }
 
+// A particle's running sums in pass C (block_pass).
+struct alignas(64) PairSums {
+  double f0, f1, f2, t0, t1, t2, dissipated, elastic;
+};
+
 // What a touching pair gives both particles.
 struct PairResult {
   PairForce c;
@@ -262,7 +267,12 @@ template <int Kind, bool Column, bool Planes>
   const std::uint32_t begin = list.block_start[block], end = list.block_start[block + 1];
   const double* cross = w.cross_out.data();
   double* __restrict elastic_sum = w.elastic.data();
-  World::PairSums* __restrict sums = w.pair_sums.data();
+  // pass C's running sums of force, torque and energies, one 64-byte record per particle of the
+  // block (a pair adds into one line of its partner's, not eight arrays); per thread, reused
+  // block after block, so it stays in cache and costs memory for one block, not for all
+  thread_local std::vector<PairSums> scratch;
+  if (scratch.size() < end - begin) scratch.resize(end - begin);
+  PairSums* __restrict sums = scratch.data();
   const View v = view_of(p, list);
   const PairTable constants = pair_table(w);
   WallHistory* __restrict wall = p.wall.data();
@@ -286,13 +296,13 @@ template <int Kind, bool Column, bool Planes>
       dissipated += o[6];
       elastic += o[7];
     }
-    sums[q] = {f0, f1, f2, t0, t1, t2, dissipated, elastic};
+    sums[q - begin] = {f0, f1, f2, t0, t1, t2, dissipated, elastic};
   }
 
   WallHit hits[kMaxHits];
   for (std::uint32_t i = begin; i < end; ++i) {
     const double r = v.radius[i];
-    const World::PairSums& own = sums[i];
+    const PairSums& own = sums[i - begin];
     double f0 = own.f0, f1 = own.f1, f2 = own.f2, t0 = own.t0, t1 = own.t1, t2 = own.t2;
     double dissipated = own.dissipated, elastic = own.elastic, work = 0;
     // 2. pairs inside the block: into i here, into j (a later particle) in memory
@@ -306,7 +316,7 @@ template <int Kind, bool Column, bool Planes>
       t0 -= r * pr.nt[0]; t1 -= r * pr.nt[1]; t2 -= r * pr.nt[2];
       dissipated += half_dissipated;
       elastic += half_elastic;
-      World::PairSums& partner = sums[j];
+      PairSums& partner = sums[j - begin];  // (j is in the block: a pair inside it)
       partner.f0 -= fc[0]; partner.f1 -= fc[1]; partner.f2 -= fc[2];
       const double rj = v.radius[j];
       partner.t0 -= rj * pr.nt[0]; partner.t1 -= rj * pr.nt[1]; partner.t2 -= rj * pr.nt[2];
@@ -420,7 +430,6 @@ void force_passes(World& w, Guard& guard, bool kick) {
   const std::size_t n = s.particles.size();
   w.cross_out.resize(8 * list.cross_pairs());
   w.elastic.resize(n);
-  w.pair_sums.resize(n);
   if (s.particles.wall_live.size() != n) s.particles.wall_live.assign(n, kWallSlots);
   if (w.constants_build != list.builds || w.pair_kind.size() != list.pairs()) {
     // once per list build: what each pair's contact needs that only the pair decides. Kinds of

@@ -100,13 +100,6 @@ class World {
   // owner (3), n x F_t (3), half the dissipated and half the elastic energy
   std::vector<double> cross_out;
   std::vector<double> elastic;          // (n) elastic energy in the particle's contacts (pairs halved)
-  // (n) scratch of pass C: each particle's force, torque, dissipated and elastic energy summed
-  // so far this step, one 64-byte record per particle. A pair adds into its partner's record,
-  // one cache line instead of eight arrays (4 % less time on the floor bench).
-  struct alignas(64) PairSums {
-    double f0, f1, f2, t0, t1, t2, dissipated, elastic;
-  };
-  std::vector<PairSums> pair_sums;
   std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
   // Pair constants of the list build constants_build, pair k's at base[pair_kind[k]]: when the
   // particles come in at most kMaxSpecies kinds (radius and mass, bit for bit), base is
