@@ -539,7 +539,8 @@ void kick_drift(World& w, Guard& guard) {
     for (std::size_t i = begin; i < end; ++i) {
       const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      finite &= (std::abs(d2) <= kLargest) & (std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest);
+      const bool d2_finite = std::abs(d2) <= kLargest, v_finite = std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest;
+      finite = finite && d2_finite && v_finite;  // (plain compares of values at hand: no branch needed)
       max_d2 = d2 > max_d2 ? d2 : max_d2;
     }
     Guard local;  // (see force_passes)
