@@ -194,14 +194,18 @@ inline void kick_and_drift(double* __restrict v, double* __restrict x, const dou
     x[i] += dt * v[i];
   }
 }
+// Half a kick of the angular velocities of particles [begin, end).
+inline void spin_kick(const View& p, double h, std::size_t begin, std::size_t end) {
+  kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
+  kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
+  kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
+}
 // Half a kick of particles [begin, end): velocities and angular velocities.
 inline void half_kick(const View& p, double h, std::size_t begin, std::size_t end) {
   kick(p.vx, p.fx, p.inv_mass, h, begin, end);
   kick(p.vy, p.fy, p.inv_mass, h, begin, end);
   kick(p.vz, p.fz, p.inv_mass, h, begin, end);
-  kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
-  kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
-  kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
+  spin_kick(p, h, begin, end);
 }
 
 // Walls, shutter, planes and mesh of one particle, in a fixed order. Mesh kind, column and
@@ -527,18 +531,19 @@ void kick_drift(World& w, Guard& guard) {
     kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end);
     kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end);
     kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end);
-    kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
-    kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
-    kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
+    spin_kick(p, h, begin, end);
     // the largest displacement since the list was built; whether all is finite (|x| <= max is
     // false for inf and NaN), without a branch per particle
     const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
     constexpr double kLargest = std::numeric_limits<double>::max();
     double max_d2 = 0;
     bool finite = true;
-    for (std::size_t i = begin; i < end; ++i) {
+    const auto disp2 = [&](std::size_t i) {
       const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
-      const double d2 = dx * dx + dy * dy + dz * dz;
+      return dx * dx + dy * dy + dz * dz;
+    };
+    for (std::size_t i = begin; i < end; ++i) {
+      const double d2 = disp2(i);
       const bool d2_finite = std::abs(d2) <= kLargest, v_finite = std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest;
       finite = finite && d2_finite && v_finite;  // (plain compares of values at hand: no branch needed)
       max_d2 = d2 > max_d2 ? d2 : max_d2;
@@ -548,8 +553,7 @@ void kick_drift(World& w, Guard& guard) {
     if (!finite) {  // the first (lowest id) particle that is not finite; the step stops
       const std::uint32_t* __restrict id = particles.id.data();
       for (std::size_t i = begin; i < end; ++i) {
-        const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
-        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double d2 = disp2(i);
         if ((!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) && (local.nan_id < 0 || id[i] < local.nan_id))
           local.nan_id = id[i];
       }
