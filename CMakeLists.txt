@@ -22,11 +22,19 @@ endif()
 # Determinism: no fused multiply-add contraction, so results do not depend on what the
 # compiler chose to fuse (Box2D does the same).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
-# Wider vectors for the step's per-particle loops (about 6 % on the floor bench with x86-64-v3).
-# The results stay bit for bit those of the portable build: no contraction and no reassociation
-# either way, and libm picks its code path at run time whatever the flags.
+# Wider vectors for the whole build (-march). The results stay bit for bit those of the portable
+# build: no contraction and no reassociation either way, and libm picks its code path at run
+# time whatever the flags. Without it the hot loops still get them (SIEVELAB_CPU_CLONES below).
 if(SIEVELAB_ARCH)
   add_compile_options(-march=${SIEVELAB_ARCH})
+  add_compile_definitions(SIEVELAB_ARCH_NAME="${SIEVELAB_ARCH}")
+endif()
+# The same without -march: the hot loops of the step built for AVX-512, AVX2 and the baseline,
+# one picked at load time by the CPU (core/util/cpu_clones.hpp). GCC on x86-64 only.
+option(SIEVELAB_CPU_CLONES "hot loops also built for x86-64-v3/v4, picked at run time (GCC, x86-64)" ON)
+if(SIEVELAB_CPU_CLONES AND NOT SIEVELAB_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_definitions(SIEVELAB_USE_CPU_CLONES)
 endif()
 if(SIEVELAB_SANITIZE)
   add_compile_options(-fsanitize=${SIEVELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

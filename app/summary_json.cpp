@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/sim/energy.hpp"
+#include "core/util/cpu_clones.hpp"
 
 namespace sievelab {
 
@@ -55,6 +56,7 @@ std::string summary_json_text(const RunSummary& s) {
   j["scene_file"] = s.scene_source;
   j["overrides"] = s.overrides;
   j["threads"] = s.threads;
+  j["cpu_path"] = cpu_clone_in_use();  // which build of the hot loops ran (core/util/cpu_clones.hpp)
   j["duration_s"] = s.duration_s;
   j["every_s"] = s.every_s;
   j["dt_s"] = s.time_step ? ordered_json(s.time_step->dt_s) : ordered_json(nullptr);

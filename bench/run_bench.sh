@@ -71,7 +71,7 @@ awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *
   { peer[NR] = get($0, "peer"); line[NR] = $0
     if (peer[NR] == "liggghts" && get($0, "ranks") == 1) { ref = get($0, "particle_steps_per_s"); refc = get($0, "particle_steps_per_cpu_s") } }
   END {
-    printf "machine: %s; load1 at the end %s\n", machine, get(line[NR], "load1")
+    printf "machine: %s; load1 at the end %s; sievelab hot loops: %s\n", machine, get(line[NR], "load1"), get(line[NR], "cpu_path")
     # ratio: particle-steps per wall second against LIGGGHTS on one rank; ratio_cpu: per CPU
     # second of the timed run (all threads), which a loaded machine disturbs less
     printf "%-9s %-6s %4s %7s %8s %10s %8s %6s %10s %9s %9s %7s %8s\n", "code", "scene", "thr", "n", "wall_s",

@@ -15,6 +15,7 @@
 
 #include "bench/bench_scene.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/cpu_clones.hpp"
 
 using namespace sievelab;
 
@@ -92,4 +93,11 @@ BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("sievelab_cpu_path", cpu_clone_in_use());  // which build of the hot loops
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -18,6 +18,7 @@
 
 #include "bench/bench_scene.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/cpu_clones.hpp"
 
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
@@ -152,11 +153,12 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peer=sievelab scene=%s n=%zu scale=%d threads=%d steps=%llu dt_s=%g wall_s=%.4f "
                 "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f contacts_per_particle=%.3f "
-                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g list_builds=%llu peak_rss_kib=%ld load1=%.2f run=%d\n",
+                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g list_builds=%llu peak_rss_kib=%ld load1=%.2f run=%d cpu_path=%s\n",
                 mesh.c_str(), n_bed, scale, sim.threads(), static_cast<unsigned long long>(steps),
                 scene.time.dt_s, wall, particle_steps / wall, steps * scene.time.dt_s / wall, st.mean_height_m,
                 st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu,
-                static_cast<unsigned long long>(sim.world().state.neighbours.builds - builds0), ru.ru_maxrss, load1(), rep);
+                static_cast<unsigned long long>(sim.world().state.neighbours.builds - builds0), ru.ru_maxrss, load1(), rep,
+                cpu_clone_in_use());
     std::fflush(stdout);
   }
   return 0;

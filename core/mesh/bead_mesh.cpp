@@ -6,10 +6,11 @@
 
 #include "core/mesh/bead_mesh.hpp"
 #include "core/mesh/mesh_features.hpp"
+#include "core/util/cpu_clones.hpp"
 
 namespace sievelab {
 
-void bead_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
+[[gnu::flatten]] SIEVELAB_CPU_CLONES void bead_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
   const double rb = 0.5 * g.bead_diameter_m;
   const double reach = r + rb;
   if (std::abs(c.z()) >= reach) return;  // bead centres lie in z = 0

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include "core/util/cpu_clones.hpp"
 
 namespace sievelab {
 
@@ -12,7 +13,7 @@ int block_count(std::size_t n) {
   return static_cast<int>(std::min<std::size_t>(2 + 2 * extra, 64));
 }
 
-void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
+SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
   VerletList::Scratch& sc = list.scratch;
   // 1. remember the history of the pairs in contact, by their particles
   // (counted first: the held pairs are the largest scratch of a rebuild, no growth slack)

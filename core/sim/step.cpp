@@ -29,6 +29,7 @@
 #include "core/sim/energy.hpp"
 #include "core/sim/pair_kernel.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/cpu_clones.hpp"
 
 namespace sievelab {
 
@@ -156,7 +157,7 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
 
 // Pass B: the cross pairs owned by particles [begin, end), results into their slots
 // (force on the owner, n x F_t, half the dissipated and half the elastic energy).
-[[gnu::flatten]] void cross_pairs(World& w, std::uint32_t begin, std::uint32_t end, Guard& guard) {
+[[gnu::flatten]] SIEVELAB_CPU_CLONES void cross_pairs(World& w, std::uint32_t begin, std::uint32_t end, Guard& guard) {
   Particles& particles = w.state.particles;
   VerletList& list = w.state.neighbours;
   const View p = view_of(particles, list);
@@ -262,7 +263,7 @@ int wall_hits(const Model& model, const View& p, const PassConstants& pc, std::s
 // flatten: the contact law, the pair and the wall code inlined into the loop (the mesh
 // kernels, in their own files, are not).
 template <int Kind, bool Column, bool Planes>
-[[gnu::flatten]] void block_pass(World& w, const PassConstants& pc, int block, Guard& guard) {
+[[gnu::flatten]] SIEVELAB_CPU_CLONES void block_pass(World& w, const PassConstants& pc, int block, Guard& guard) {
   Particles& p = w.state.particles;
   VerletList& list = w.state.neighbours;
   const ContactLaw& plaw = w.model.particle_law;
@@ -518,48 +519,51 @@ void force_passes(World& w, Guard& guard, bool kick) {
   }
 }
 
-// Pass A.
-void kick_drift(World& w, Guard& guard) {
+// Pass A over one block: kick and drift, the largest displacement since the list was built,
+// whether all is finite.
+[[gnu::flatten]] SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, std::uint32_t begin, std::uint32_t end) {
   Particles& particles = w.state.particles;
-  const VerletList& list = w.state.neighbours;
   const double dt = w.model.dt_s, h = 0.5 * dt;
-  std::array<Guard, kMaxThreads>& parts = w.thread_guards;
-  const int blocks = list.blocks();
-  w.pool->run_tasks(blocks, [&](int b) {
-    const std::uint32_t begin = list.block_start[b], end = list.block_start[b + 1];
-    const View p = view_of(particles, w.state.neighbours);
-    kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end);
-    kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end);
-    kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end);
-    spin_kick(p, h, begin, end);
-    // the largest displacement since the list was built; whether all is finite (|x| <= max is
-    // false for inf and NaN), without a branch per particle
-    const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
-    constexpr double kLargest = std::numeric_limits<double>::max();
-    double max_d2 = 0;
-    bool finite = true;
-    const auto disp2 = [&](std::size_t i) {
-      const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
-      return dx * dx + dy * dy + dz * dz;
-    };
+  const View p = view_of(particles, w.state.neighbours);
+  kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end);
+  kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end);
+  kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end);
+  spin_kick(p, h, begin, end);
+  // the largest displacement since the list was built; whether all is finite (|x| <= max is
+  // false for inf and NaN), without a branch per particle
+  const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
+  constexpr double kLargest = std::numeric_limits<double>::max();
+  double max_d2 = 0;
+  bool finite = true;
+  const auto disp2 = [&](std::size_t i) {
+    const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
+    return dx * dx + dy * dy + dz * dz;
+  };
+  for (std::size_t i = begin; i < end; ++i) {
+    const double d2 = disp2(i);
+    const bool d2_finite = std::abs(d2) <= kLargest, v_finite = std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest;
+    finite = finite && d2_finite && v_finite;  // (plain compares of values at hand: no branch needed)
+    max_d2 = d2 > max_d2 ? d2 : max_d2;
+  }
+  Guard local;  // (see force_passes)
+  local.max_disp2 = max_d2;
+  if (!finite) {  // the first (lowest id) particle that is not finite; the step stops
+    const std::uint32_t* __restrict id = particles.id.data();
     for (std::size_t i = begin; i < end; ++i) {
       const double d2 = disp2(i);
-      const bool d2_finite = std::abs(d2) <= kLargest, v_finite = std::abs(p.vx[i] + p.vy[i] + p.vz[i]) <= kLargest;
-      finite = finite && d2_finite && v_finite;  // (plain compares of values at hand: no branch needed)
-      max_d2 = d2 > max_d2 ? d2 : max_d2;
+      if ((!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) && (local.nan_id < 0 || id[i] < local.nan_id))
+        local.nan_id = id[i];
     }
-    Guard local;  // (see force_passes)
-    local.max_disp2 = max_d2;
-    if (!finite) {  // the first (lowest id) particle that is not finite; the step stops
-      const std::uint32_t* __restrict id = particles.id.data();
-      for (std::size_t i = begin; i < end; ++i) {
-        const double d2 = disp2(i);
-        if ((!std::isfinite(d2) || !std::isfinite(p.vx[i] + p.vy[i] + p.vz[i])) && (local.nan_id < 0 || id[i] < local.nan_id))
-          local.nan_id = id[i];
-      }
-    }
-    parts[b] = local;
-  });
+  }
+  return local;
+}
+
+// Pass A.
+void kick_drift(World& w, Guard& guard) {
+  const VerletList& list = w.state.neighbours;
+  std::array<Guard, kMaxThreads>& parts = w.thread_guards;
+  const int blocks = list.blocks();
+  w.pool->run_tasks(blocks, [&](int b) { parts[b] = kick_drift_block(w, list.block_start[b], list.block_start[b + 1]); });
   for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
 }
 
