@@ -3,9 +3,11 @@
 # `liggghts` is installed, in LIGGGHTS 3.8 (bench/peers/run_liggghts.sh), in the same run.
 # LIGGGHTS settles the bed; sievelab starts from LIGGGHTS' settled state (its write_dump), so
 # both vibrate the same bed; without LIGGGHTS sievelab uses its own settled bed (cached).
-# Prints, per code and thread count, the median of --reps runs: wall time of the timed run,
+# --reps rounds, each LIGGGHTS then sievelab on the same fresh bed (seed = round). Prints, per
+# code and thread count, the median of the rounds' runs: wall time of the timed run,
 # particle-steps per second, real-time factor, the ratio sievelab / LIGGGHTS, the bed's mean
-# height and contacts per particle, and sievelab's peak RSS (/usr/bin/time -v).
+# height and contacts per particle, and sievelab's peak RSS (/usr/bin/time -v); then the median
+# over rounds of each round's own ratio (the runs of one round see the same, drifting, host).
 #   bench/run_bench.sh                                 # floor, 844 particles, 0.2 s, 3 reps, 1 and 2 threads
 #   bench/run_bench.sh --scene woven --no-peer         # a sieve (sievelab only: LIGGGHTS has the floor here)
 #   bench/run_bench.sh --scale 10 --reps 1 --timed-s 0.05
@@ -23,7 +25,7 @@ while [ $# -gt 0 ]; do
     --timed-s) timed_s="$2"; shift 2 ;;
     --no-peer) peer=0; shift ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
     *) echo "run_bench.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -42,27 +44,54 @@ median_line() {
              if (n > 0) print line[idx[int((n + 1) / 2)]] " stat=median_of_" n }'
 }
 
-dump_arg=()
+# Rounds, interleaved: in each, LIGGGHTS settles its bed (seed = round) and times its run, then
+# sievelab vibrates that same bed on each thread count. The host is shared and its speed drifts
+# by tens of per cent over minutes; runs side by side in time see the same machine, so each
+# round gives its own ratio, and the table quotes the median of those beside the medians of
+# each code's runs.
+with_peer=0
 if [ "$peer" = 1 ] && [ "$scene" = floor ] && command -v liggghts >/dev/null; then
-  echo "# LIGGGHTS: ${reps} run(s), scene floor, scale ${scale}" >&2
-  "${here}/peers/run_liggghts.sh" --reps "$reps" --scale "$scale" --timed-s "$timed_s" --work "$work/liggghts" \
-    > "$work/liggghts.txt"
-  grep -v 'stat=' "$work/liggghts.txt" | median_line >> "$results"
-  dump_arg=(--dump "$work/liggghts/settled.1.dump")
+  with_peer=1
 elif [ "$peer" = 1 ] && [ "$scene" = floor ]; then
   echo "# liggghts not installed (apt-get install liggghts): sievelab only" >&2
 fi
-
-for t in $threads; do
-  : > "$work/sievelab.$t.txt"
-  for rep in $(seq 1 "$reps"); do
+: > "$work/liggghts.txt"
+for t in $threads; do : > "$work/sievelab.$t.txt"; done
+for rep in $(seq 1 "$reps"); do
+  dump_arg=()
+  if [ "$with_peer" = 1 ]; then
+    echo "# round ${rep}/${reps}: LIGGGHTS, scene floor, scale ${scale}" >&2
+    "${here}/peers/run_liggghts.sh" --reps 1 --seed "$rep" --scale "$scale" --timed-s "$timed_s" \
+      --work "$work/liggghts.$rep" | sed "s/run=1/run=${rep}/" >> "$work/liggghts.txt"
+    dump_arg=(--dump "$work/liggghts.$rep/settled.1.dump")
+  fi
+  for t in $threads; do
     /usr/bin/time -v -o "$work/time.$t.$rep" "$probe" --mesh "$scene" --scale "$scale" --threads "$t" \
-      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" > "$work/probe.$t.$rep"
+      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" | sed "s/run=1/run=${rep}/" > "$work/probe.$t.$rep"
     rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$work/time.$t.$rep")
     sed "s/\$/ time_v_max_rss_kib=${rss}/" "$work/probe.$t.$rep" >> "$work/sievelab.$t.txt"
   done
-  median_line < "$work/sievelab.$t.txt" >> "$results"
 done
+if [ "$with_peer" = 1 ]; then median_line < "$work/liggghts.txt" >> "$results"; fi
+for t in $threads; do median_line < "$work/sievelab.$t.txt" >> "$results"; done
+
+# the median over rounds of sievelab / LIGGGHTS (one rank) in particle-steps per wall second
+round_ratios=""
+if [ "$with_peer" = 1 ]; then
+  for t in $threads; do
+    r=$(awk -v t="$t" '
+      function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
+        for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+      FNR == 1 { file++ }
+      { run = get($0, "run"); ps = get($0, "particle_steps_per_s") }
+      file == 1 { ref[run] = ps }
+      file == 2 && ref[run] > 0 { k++; q[k] = ps / ref[run] }
+      END { for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { x = q[i]; q[i] = q[j]; q[j] = x }
+            if (k > 0) printf "%.2f (rounds:", q[int((k + 1) / 2)]; for (i = 1; i <= k; i++) printf " %.2f", q[i]; if (k > 0) printf ")" }
+    ' "$work/liggghts.txt" "$work/sievelab.$t.txt")
+    round_ratios="${round_ratios}sievelab ${t} thread(s) / LIGGGHTS 1 rank, median over rounds: ${r}\n"
+  done
+fi
 
 # the table
 awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores" '
@@ -87,4 +116,5 @@ awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *
     }
     printf "(medians of the runs by wall time: %s)\n", get(line[NR], "stat")
   }' "$results"
+printf "%b" "$round_ratios"
 echo "# result lines: $results" >&2
