@@ -93,26 +93,29 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
   list.partner.clear();
   list.owner.reserve(room);
   list.partner.reserve(room);
+  // The cells z-1, z, z+1 of one (x, y) column are consecutive (z fastest), and so are their
+  // particles: each of the 5 columns (dx, dy) = (0, 0), (0, 1), (1, -1), (1, 0), (1, 1) is one
+  // index range (from i's own cell up in its own column), visited in the same order as cell by cell.
+  constexpr long kColumns[5][2] = {{0, 0}, {0, 1}, {1, -1}, {1, 0}, {1, 1}};
   for (std::size_t i = 0; i < n; ++i) {
     long c[3];
     cell_of(i, c);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          if (dx < 0 || (dx == 0 && (dy < 0 || (dy == 0 && dz < 0)))) continue;
-          const long cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2]) continue;
-          const std::size_t cc = static_cast<std::size_t>((cx * dims[1] + cy) * dims[2] + cz);
-          for (std::uint32_t j = std::max<std::uint32_t>(sc.cell_start[cc], static_cast<std::uint32_t>(i + 1));
-               j < sc.cell_start[cc + 1]; ++j) {
-            const double rx = p.x[j] - p.x[i], ry = p.y[j] - p.y[i], rz = p.z[j] - p.z[i];
-            const double reach = p.radius[i] + p.radius[j] + list.skin_m;
-            if (rx * rx + ry * ry + rz * rz < reach * reach) {
-              list.owner.push_back(static_cast<std::uint32_t>(i));
-              list.partner.push_back(j);
-            }
-          }
+    for (const auto& d : kColumns) {
+      const long cx = c[0] + d[0], cy = c[1] + d[1];
+      if (cy < 0 || cx >= dims[0] || cy >= dims[1]) continue;
+      const long z_lo = d[0] == 0 && d[1] == 0 ? c[2] : std::max(c[2] - 1, 0L), z_hi = std::min(c[2] + 1, dims[2] - 1);
+      const std::size_t column = static_cast<std::size_t>((cx * dims[1] + cy) * dims[2]);
+      const std::uint32_t last = sc.cell_start[column + z_hi + 1];
+      for (std::uint32_t j = std::max<std::uint32_t>(sc.cell_start[column + z_lo], static_cast<std::uint32_t>(i + 1));
+           j < last; ++j) {
+        const double rx = p.x[j] - p.x[i], ry = p.y[j] - p.y[i], rz = p.z[j] - p.z[i];
+        const double reach = p.radius[i] + p.radius[j] + list.skin_m;
+        if (rx * rx + ry * ry + rz * rz < reach * reach) {
+          list.owner.push_back(static_cast<std::uint32_t>(i));
+          list.partner.push_back(j);
         }
+      }
+    }
     list.offset[i + 1] = static_cast<std::uint32_t>(list.owner.size());
     // (a clamped stray particle can break the visiting order: sort to be sure)
     if (!std::is_sorted(list.partner.begin() + list.offset[i], list.partner.end()))
