@@ -41,10 +41,11 @@ struct Particles {
   // subset of indices): the neighbour list uses it to sort by cell and drop sieved particles.
   void reorder(const std::vector<std::uint32_t>& order);
 
-  // work space of reorder (it permutes every array in place); not part of the state
+  // work space of reorder; not part of the state
   struct Spare {
     std::vector<std::uint32_t> perm;
     std::vector<std::uint8_t> done;
+    std::vector<double> gathered;  // one array of doubles, gathered into order, then swapped in
   } spare;
 };
 
