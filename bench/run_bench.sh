@@ -89,7 +89,15 @@ if [ "$with_peer" = 1 ]; then
       END { for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { x = q[i]; q[i] = q[j]; q[j] = x }
             if (k > 0) printf "%.2f (rounds:", q[int((k + 1) / 2)]; for (i = 1; i <= k; i++) printf " %.2f", q[i]; if (k > 0) printf ")" }
     ' "$work/liggghts.txt" "$work/sievelab.$t.txt")
-    round_ratios="${round_ratios}sievelab ${t} thread(s) / LIGGGHTS 1 rank, median over rounds: ${r}\n"
+    # and the fastest run of each against the other's fastest: the runs least disturbed by the
+    # host (whose slow spells are per process: a run is either ~25 % slow throughout or not)
+    b=$(awk 'function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
+               for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+             FNR == 1 { file++ }
+             { w = get($0, "wall_s") + 0; if (!(file in best) || w < best[file]) best[file] = w }
+             END { if (best[2] > 0) printf "%.2f (%.4f s against %.4f s)", best[1] / best[2], best[2], best[1] }' \
+        "$work/liggghts.txt" "$work/sievelab.$t.txt")
+    round_ratios="${round_ratios}sievelab ${t} thread(s) / LIGGGHTS 1 rank, median over rounds: ${r}; fastest run against fastest run: ${b}\n"
   done
 fi
 
