@@ -31,11 +31,12 @@ if(SIEVELAB_ARCH)
 endif()
 # The same without -march: the hot loops of the step built for AVX-512, AVX2 and the baseline,
 # one picked at load time by the CPU (core/util/cpu_clones.hpp). GCC on x86-64 only, and not
-# under ThreadSanitizer: the pick is an ifunc resolver, which runs while the program is being
-# relocated, before TSan's runtime is up, and TSan's instrumentation of it crashes there.
+# in sanitizer builds, which check the portable code: under TSan the pick (an ifunc resolver,
+# run while the program is being relocated, before TSan's runtime is up) crashes, and under
+# ASan three instrumented, flattened copies of the step took 6 minutes to compile.
 option(SIEVELAB_CPU_CLONES "hot loops also built for x86-64-v3/v4, picked at run time (GCC, x86-64)" ON)
 if(SIEVELAB_CPU_CLONES AND NOT SIEVELAB_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
-   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT SIEVELAB_SANITIZE MATCHES "thread")
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT SIEVELAB_SANITIZE)
   add_compile_definitions(SIEVELAB_USE_CPU_CLONES)
 endif()
 if(SIEVELAB_SANITIZE)
