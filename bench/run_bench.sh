@@ -36,6 +36,10 @@ mkdir -p "$work"
 results="$work/results.txt"
 : > "$results"
 
+# get(line, key): the value of key=value in a result line (for the awk programs below)
+awk_get='function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
+  for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }'
+
 # median (by wall_s) of the result lines on stdin
 median_line() {
   awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^wall_s=/) { split($i, kv, "="); w[NR] = kv[2] } line[NR] = $0 }
@@ -62,12 +66,12 @@ for rep in $(seq 1 "$reps"); do
   if [ "$with_peer" = 1 ]; then
     echo "# round ${rep}/${reps}: LIGGGHTS, scene floor, scale ${scale}" >&2
     "${here}/peers/run_liggghts.sh" --reps 1 --seed "$rep" --scale "$scale" --timed-s "$timed_s" \
-      --work "$work/liggghts.$rep" | sed "s/run=1/run=${rep}/" >> "$work/liggghts.txt"
+      --work "$work/liggghts.$rep" | sed "s/ run=1\( \|\$\)/ run=${rep}\1/" >> "$work/liggghts.txt"
     dump_arg=(--dump "$work/liggghts.$rep/settled.1.dump")
   fi
   for t in $threads; do
     /usr/bin/time -v -o "$work/time.$t.$rep" "$probe" --mesh "$scene" --scale "$scale" --threads "$t" \
-      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" | sed "s/run=1/run=${rep}/" > "$work/probe.$t.$rep"
+      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" | sed "s/ run=1\( \|\$\)/ run=${rep}\1/" > "$work/probe.$t.$rep"
     rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$work/time.$t.$rep")
     sed "s/\$/ time_v_max_rss_kib=${rss}/" "$work/probe.$t.$rep" >> "$work/sievelab.$t.txt"
   done
@@ -79,9 +83,7 @@ for t in $threads; do median_line < "$work/sievelab.$t.txt" >> "$results"; done
 round_ratios=""
 if [ "$with_peer" = 1 ]; then
   for t in $threads; do
-    r=$(awk -v t="$t" '
-      function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
-        for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+    r=$(awk "$awk_get"'
       FNR == 1 { file++ }
       { run = get($0, "run"); ps = get($0, "particle_steps_per_s") }
       file == 1 { ref[run] = ps }
@@ -91,8 +93,7 @@ if [ "$with_peer" = 1 ]; then
     ' "$work/liggghts.txt" "$work/sievelab.$t.txt")
     # and the fastest run of each against the other's fastest: the runs least disturbed by the
     # host (whose slow spells are per process: a run is either ~25 % slow throughout or not)
-    b=$(awk 'function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
-               for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+    b=$(awk "$awk_get"'
              FNR == 1 { file++ }
              { w = get($0, "wall_s") + 0; if (!(file in best) || w < best[file]) best[file] = w }
              END { if (best[2] > 0) printf "%.2f (%.4f s against %.4f s)", best[1] / best[2], best[2], best[1] }' \
@@ -102,9 +103,7 @@ if [ "$with_peer" = 1 ]; then
 fi
 
 # the table
-awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores" '
-  function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
-    for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }
+awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores" "$awk_get"'
   { peer[NR] = get($0, "peer"); line[NR] = $0
     if (peer[NR] == "liggghts" && get($0, "ranks") == 1) { ref = get($0, "particle_steps_per_s"); refc = get($0, "particle_steps_per_cpu_s") } }
   END {

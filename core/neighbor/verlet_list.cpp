@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+
 #include "core/util/cpu_clones.hpp"
 
 namespace sievelab {

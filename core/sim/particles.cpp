@@ -39,8 +39,8 @@ void Particles::resize(std::size_t n) {
 }
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
-  // The arrays of doubles by a gather into one spare array, swapped in (a straight pass, about
-  // three times as fast as following cycles); the rest in place, with no second copy (the wall
+  // The arrays of doubles by a gather into one spare array, swapped in (a straight pass, faster
+  // than following cycles: 2 % of the floor bench's step); the rest in place, with no second copy (the wall
   // history is the largest): order extended to a permutation of all n (the dropped particles
   // last), applied cycle by cycle, then every array cut to the kept ones.
   const std::size_t n = size(), m = order.size();

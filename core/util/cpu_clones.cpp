@@ -3,7 +3,7 @@
 namespace sievelab {
 
 const char* cpu_clone_in_use() {
-#if defined(SIEVELAB_USE_CPU_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#ifdef SIEVELAB_USE_CPU_CLONES
   // the order of the resolver's choice: the widest the CPU supports
   __builtin_cpu_init();
   if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4";

@@ -9,12 +9,12 @@
 // same order, and libm picks its own code path at run time whatever the flags. Checked on the
 // four meshes and 1 and 2 threads against the build without clones (bench/README.md).
 //
-// Only GCC on x86-64 (clang 14 refuses target_clones beside flatten) and not in sanitizer
-// builds (see CMakeLists.txt); elsewhere, with -DSIEVELAB_CPU_CLONES=OFF or with SIEVELAB_ARCH
-// set, the macro is empty.
+// CMakeLists.txt decides (SIEVELAB_USE_CPU_CLONES): only GCC on x86-64 (clang 14 refuses
+// target_clones beside flatten) and not in sanitizer builds; elsewhere, with
+// -DSIEVELAB_CPU_CLONES=OFF or with SIEVELAB_ARCH set, the macro is empty.
 #pragma once
 
-#if defined(SIEVELAB_USE_CPU_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#ifdef SIEVELAB_USE_CPU_CLONES
 #define SIEVELAB_CPU_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define SIEVELAB_CPU_CLONES
