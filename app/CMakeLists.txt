@@ -27,6 +27,7 @@ add_library(sievelab_app_lib STATIC
   summary_json.cpp
   progress.cpp
   frame_hook.cpp
+  bed_cache.cpp
   run_command.cpp
   run_resume.cpp
   vtk_geometry.cpp

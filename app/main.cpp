@@ -2,6 +2,7 @@
 // info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
 #include <CLI/CLI.hpp>
 
+#include "app/bed_cache.hpp"
 #include "app/converge_command.hpp"
 #include "app/export/liggghts_deck.hpp"
 #include "app/info_commands.hpp"
@@ -56,6 +57,10 @@ int main(int argc, char** argv) {
   stop_go->add_option("--checkpoint-every", run.checkpoint_every_s, "also write OUT/state.bin every S simulated "
                                                                      "seconds")
       ->check(CLI::PositiveNumber);
+  bool no_bed_cache = false;
+  run_cmd->add_flag("--no-bed-cache", no_bed_cache, "settle the bed even if the settled-bed cache holds it, and do not "
+                                                    "store it (the cache: $SIEVELAB_BED_CACHE, else "
+                                                    "$XDG_CACHE_HOME/sievelab/beds or ~/.cache/sievelab/beds)");
   auto* paraview = run_cmd->add_option_group("paraview", "VTK dumps for ParaView");
   paraview->add_option("--vtk", run.vtk_dir, "write particles_*.vtu, sieve_*.vtu (the moving mesh) and "
                                              "sievelab.pvd (open it, press play) into this folder");
@@ -149,7 +154,10 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  if (run_cmd->parsed()) return run_command(run);
+  if (run_cmd->parsed()) {
+    if (!no_bed_cache) run.bed_cache_dir = default_bed_cache_dir().string();
+    return run_command(run);
+  }
   if (check_cmd->parsed()) return check_command(check_scene, check_sets, check_print);
   if (converge_cmd->parsed()) return converge_command(converge);
   if (sweep_cmd->parsed()) return sweep_command(sweep);

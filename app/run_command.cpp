@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 
+#include "app/bed_cache.hpp"
 #include "app/csv_outputs.hpp"
 #include "app/interrupt_guard.hpp"
 #include "app/presets.hpp"
@@ -300,7 +301,9 @@ int run_command(const RunOptions& options) {
     RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
     if (!options.resume) {
       const auto settle_start = Clock::now();
-      sim->settle();
+      const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene);
+      summary.bed_from_cache = bed.from_cache;
+      if (!bed.note.empty()) std::fprintf(stderr, "sievelab run: note: %s\n", bed.note.c_str());
       summary.settle_wall_time_s = seconds_since(settle_start);
       write_apertures(dir / "apertures.csv", sim->apertures());
     }

@@ -29,6 +29,9 @@ struct RunOptions {
   // app/vtk_writer.hpp: ParaView dumps every vtk_every_s (0: output.every_s)
   std::string vtk_dir;
   double vtk_every_s = 0;
+  // app/bed_cache.hpp: where settled beds are kept and found again (empty: no cache). The
+  // command line gives default_bed_cache_dir() unless --no-bed-cache.
+  std::string bed_cache_dir;
 };
 
 // The files a run writes into its folder (--force replaces exactly these).

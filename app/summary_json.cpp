@@ -63,6 +63,7 @@ std::string summary_json_text(const RunSummary& s) {
   j["critical_time_step"] = s.time_step ? time_step_json(*s.time_step) : ordered_json(nullptr);
   j["wall_time_s"] = s.wall_time_s;
   j["settle_wall_time_s"] = s.settle_wall_time_s;
+  j["bed_from_cache"] = s.bed_from_cache;
   j["step_wall_time_s"] = s.step_wall_time_s;
   j["steps"] = s.steps;
   j["steps_per_second"] = s.steps_per_second();

@@ -22,6 +22,7 @@ struct RunSummary {
   // timing: the whole command, settling alone, and the vibration steps alone
   double wall_time_s = 0;
   double settle_wall_time_s = 0;
+  bool bed_from_cache = false;          // the settled bed came from the cache (app/bed_cache.hpp)
   double step_wall_time_s = 0;
   std::uint64_t steps = 0;              // steps of vibration (after settling)
   double sim_time_s = 0;                // simulated time reached

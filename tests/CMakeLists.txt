@@ -12,7 +12,10 @@ function(sievelab_add_test_dir name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # runs of the executable a test starts keep their settled beds in the build tree, not in the
+  # user's cache (app/bed_cache.hpp)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "SIEVELAB_BED_CACHE=${PROJECT_BINARY_DIR}/test-bed-cache")
 endfunction()
 
 sievelab_add_test_dir(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core sievelab_core)

@@ -12,6 +12,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "app/bed_cache.hpp"
 #include "app/gui/panels.hpp"
 #include "app/gui/view_framebuffer.hpp"
 #include "app/presets.hpp"
@@ -237,6 +238,7 @@ int run_gui(const GuiOptions& o) {
 
   LoopOptions loop_options;
   loop_options.simulation.threads = o.threads;
+  if (!o.no_bed_cache) loop_options.bed_cache_dir = default_bed_cache_dir().string();
   SimulationThread sim(loaded.scene, loop_options, o.paused);
   if (o.speed_limit > 0) sim.push(SetSpeedLimit{o.speed_limit});
   if (o.run_for_s > 0) sim.push(RunTo{o.run_for_s});

@@ -23,6 +23,8 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
   app.add_option("--threads", out.threads, "threads of the simulation (0: all cores; default 1, leaving a core to "
                                            "the window's software renderer)")->check(CLI::NonNegativeNumber);
   app.add_flag("--paused", out.paused, "open with the run paused");
+  app.add_flag("--no-bed-cache", out.no_bed_cache, "settle every bed, even one the settled-bed cache holds (see "
+                                                   "sievelab run --help)");
   app.add_option("--speed-limit", out.speed_limit, "largest real-time factor (0: as fast as it goes)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--view", out.view, "camera: oblique (mouse orbit), top (blocking map) or side")->default_val(out.view);

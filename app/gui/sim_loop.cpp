@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "app/bed_cache.hpp"
 #include "app/scene_consistency.hpp"
 #include "app/scene_keys.hpp"
 
@@ -115,8 +116,10 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   status_.phase = RunPhase::settling;
   publish();
   const auto settle_start = Clock::now();
+  std::string cache_note;
   try {
-    sim_->settle();
+    // a bed this program settled before, for this scene with any vibration, is not settled again
+    cache_note = BedCache(options_.bed_cache_dir).settle(*sim_, scene_).note;
   } catch (const StabilityError& e) {
     status_.phase = RunPhase::stopped;
     status_.error = std::string("settling stopped: ") + e.what();
@@ -125,6 +128,7 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   }
   status_.settle_wall_s = seconds(Clock::now() - settle_start);
   status_.warnings = sim_->warnings();
+  if (!cache_note.empty()) status_.warnings.push_back(cache_note);
   status_.phase = RunPhase::running;
   next_sample_ = 1;
   sample();  // t = 0: the curve starts at R = 1

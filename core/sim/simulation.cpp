@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "core/io/state_file.hpp"
 #include "core/sim/diagnostics.hpp"
@@ -17,6 +18,14 @@ namespace {
 constexpr double kSettleSpeedMps = 0.01;
 constexpr int kSettleCheckSteps = 200;
 constexpr double kSettleMaxS = 5.0;
+
+// The end of settling: the vibration starts at t = 0, from a state whose forces and energy
+// ledger are those of t = 0 (the mesh's velocity there enters the wall dashpots).
+void start_vibration(World& w) {
+  const VibrationSection& v = w.model.scene.vibration;
+  w.state.vibration = Vibration::start(v.frequency_hz, v.amplitude_m);
+  reset_energy_ledger(w);
+}
 
 }  // namespace
 
@@ -63,11 +72,19 @@ void Simulation::settle() {
   s.settled = true;
   s.t_s = 0;
   s.step = 0;
-  s.vibration = Vibration::start(w.model.scene.vibration.frequency_hz, w.model.scene.vibration.amplitude_m);
-  reset_energy_ledger(w);
+  start_vibration(w);
 }
 
 bool Simulation::settled() const { return world_->state.settled; }
+
+void Simulation::restart_vibration(double frequency_hz, double amplitude_m) {
+  World& w = *world_;
+  if (!w.state.settled || w.state.step != 0 || w.state.t_s != 0)
+    throw std::logic_error("restart_vibration: the bed is not a settled bed at t = 0");
+  w.model.scene.vibration.frequency_hz = frequency_hz;
+  w.model.scene.vibration.amplitude_m = amplitude_m;
+  start_vibration(w);
+}
 
 void Simulation::step() {
   if (!world_->state.settled) settle();

@@ -82,6 +82,11 @@ class Simulation {
   // open it. Simulated time stays at 0 (settling happens before t = 0). No-op otherwise.
   void settle();
   bool settled() const;
+  // A settled bed at t = 0 (settled, no step since) starts over with another vibration:
+  // exactly what settle() would have ended with for it, since settling never moves the mesh.
+  // For a bed loaded from the settled-bed cache (app/bed_cache.hpp) that was saved with other
+  // vibration settings. Throws std::logic_error for a bed that is not settled or has stepped.
+  void restart_vibration(double frequency_hz, double amplitude_m);
 
   // One fixed step of dt. Throws StabilityError when a guard trips (NaN, energy growth
   // with no source, overlap beyond the limit, a particle outside the domain).

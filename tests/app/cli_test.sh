@@ -7,6 +7,7 @@ case_name=$1 bin=$2 scenes=$3 work=$4 render=$5 build=${6:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 export SIEVELAB_SCENES_DIR=$scenes  # so the test scenes are presets by name too
+export SIEVELAB_BED_CACHE=$work/bed-cache  # each case its own settled-bed cache (app/bed_cache.hpp)
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # expect STATUS CMD...: runs CMD, keeps its stdout/stderr in out.txt/err.txt
@@ -165,6 +166,48 @@ resume)
   expect 0 "$bin" run "$sc" --out crash --resume --quiet --set time.duration_s=0.4
   [ "$(hash crash/summary.json)" = "$(hash longer/summary.json)" ] || fail "extended run: state hash differs"
   cmp -s longer/timeseries.csv crash/timeseries.csv || fail "extended run: timeseries.csv differs"
+  ;;
+bed_cache)
+  # A settled bed is stored once and found again: a run of the same scene with another vibration
+  # loads it and gives the same bits as settling anew (--no-bed-cache). Another bed is another
+  # entry; a damaged entry is a miss (and is written anew); a cache that cannot be written is a
+  # note, not a failure; SIEVELAB_BED_CACHE=off keeps nothing.
+  sc="$scenes/resume_bed.toml"
+  short="--set time.duration_s=0.05 --quiet"
+  other="--set vibration.frequency_hz=35 --set vibration.amplitude_m=1e-3"
+  hash() { grep -o '"state_hash": "[0-9a-f]*"' "$1"; }
+  entries() { ls bed-cache/*.bed 2>/dev/null | wc -l; }
+  same_run() {  # same_run DIR_A DIR_B WHAT
+    [ "$(hash "$1/summary.json")" = "$(hash "$2/summary.json")" ] || fail "$3: state hash $(hash "$1/summary.json") against $(hash "$2/summary.json")"
+    for f in timeseries.csv blocking.csv particles.csv apertures.csv; do
+      cmp -s "$1/$f" "$2/$f" || fail "$3: $f differs"
+    done
+  }
+  expect 0 "$bin" run "$sc" --out first $short --threads 1
+  mentions first/summary.json '"bed_from_cache": false'
+  [ "$(entries)" -eq 1 ] || fail "$(entries) cache entries after one run, wanted 1"
+  expect 0 "$bin" run "$sc" --out hit $short $other --threads 2
+  mentions hit/summary.json '"bed_from_cache": true'
+  expect 0 "$bin" run "$sc" --out fresh $short $other --no-bed-cache --threads 1
+  mentions fresh/summary.json '"bed_from_cache": false'
+  same_run hit fresh "bed from the cache against a bed settled anew"
+  [ "$(entries)" -eq 1 ] || fail "another vibration made a new entry ($(entries))"
+  expect 0 "$bin" run "$sc" --out seed $short --set particles.seed=4
+  mentions seed/summary.json '"bed_from_cache": false'
+  [ "$(entries)" -eq 2 ] || fail "another seed: $(entries) entries, wanted 2"
+  entry=$(ls -t bed-cache/*.bed | tail -n 1)  # the first run's
+  size=$(wc -c <"$entry")
+  head -c 3000 "$entry" >cut && mv cut "$entry"
+  expect 0 "$bin" run "$sc" --out damaged $short
+  mentions damaged/summary.json '"bed_from_cache": false'
+  same_run first damaged "after a damaged entry"
+  [ "$(wc -c <"$entry")" -eq "$size" ] || fail "the damaged entry was not written anew"
+  SIEVELAB_BED_CACHE=off expect 0 "$bin" run "$sc" --out off $short --set particles.seed=5
+  [ "$(entries)" -eq 2 ] || fail "SIEVELAB_BED_CACHE=off stored a bed"
+  touch not_a_dir
+  SIEVELAB_BED_CACHE=$work/not_a_dir/beds expect 0 "$bin" run "$sc" --out unwritable $short
+  mentions err.txt "the settled bed was not cached"
+  same_run first unwritable "with a cache that cannot be written"
   ;;
 frames_flags)
   if [ "$render" = norender ]; then

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/sim/world.hpp"
 #include "test_scenes.hpp"
@@ -88,6 +89,30 @@ TEST(Settle, BedComesToRestAndStartsAtZero) {
   double vmax = 0;
   for (std::size_t i = 0; i < p.size(); ++i) vmax = std::max(vmax, std::abs(p.vz[i]));
   EXPECT_LT(vmax, 0.011);
+}
+
+// A settled bed restarted with another vibration (what the settled-bed cache does with a bed
+// settled for other settings) steps on exactly as the bed settled for that vibration: settling
+// never moves the mesh, and the forces of t = 0 (the mesh's velocity in the wall dashpots) are
+// computed again. Refused for a bed that is not settled, or has stepped.
+TEST(Settle, RestartedVibrationIsTheSameAsSettlingForIt) {
+  Scene a = small_bed(MeshKind::woven);
+  Scene b = a;
+  b.vibration.frequency_hz = 35;
+  b.vibration.amplitude_m = 1e-3;
+  Simulation restarted(a, SimulationOptions{1, false});
+  EXPECT_THROW(restarted.restart_vibration(35, 1e-3), std::logic_error);
+  restarted.settle();
+  restarted.restart_vibration(b.vibration.frequency_hz, b.vibration.amplitude_m);
+  Simulation settled(b, SimulationOptions{1, false});
+  settled.settle();
+  EXPECT_EQ(restarted.state_hash(), settled.state_hash());
+  EXPECT_EQ(restarted.energy().initial_j, settled.energy().initial_j);
+  for (int k = 0; k < 2000; ++k) { restarted.step(); settled.step(); }
+  EXPECT_EQ(restarted.state_hash(), settled.state_hash());
+  EXPECT_EQ(restarted.mesh_z_m(), settled.mesh_z_m());
+  EXPECT_NE(restarted.mesh_z_m(), 0.0);
+  EXPECT_THROW(restarted.restart_vibration(28, 1.5e-3), std::logic_error);
 }
 
 }  // namespace

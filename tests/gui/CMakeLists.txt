@@ -19,4 +19,5 @@ target_link_libraries(gui_window_test PRIVATE sievelab_gui_view GTest::gtest GTe
 target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
                                                    SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui_window COMMAND gui_window_test)
-set_tests_properties(gui_window PROPERTIES LABELS gui TIMEOUT 900)
+set_tests_properties(gui_window PROPERTIES LABELS gui TIMEOUT 900
+                     ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
