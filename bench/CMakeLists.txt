@@ -11,6 +11,7 @@ target_link_libraries(sievelab_step_probe PRIVATE sievelab_bench_scene)
 add_executable(sievelab_split_probe split_probe.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sievelab_split_probe PRIVATE Threads::Threads)
+target_include_directories(sievelab_split_probe PRIVATE ${PROJECT_SOURCE_DIR})
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -7,12 +7,18 @@
 //             layout (its blocks are contiguous index ranges of every particle array)
 //   gapped    the same, with G unused doubles between the halves and after each array's end
 //   separate  each thread its own allocations (which the heap puts side by side)
+//   spaced    the halves, each array a SpacedArray (core/util/spaced_array.hpp: pages of its
+//             own, a free page after it, its start staggered), walked upwards by both threads
+//   spaced, thread 0 downwards   the step's layout since 13 December 2026: thread 0 walks its
+//             half from the middle down, away from thread 1's (as the step's order-free loops do)
 // and, as the yardstick, one thread updating its half alone. It prints microseconds per pass
 // per thread (median over --reps runs of the mean over the passes). On the project's VM (2 vCPUs
 // of an AMD EPYC, Zen 5), N = 844: alone 1.64 us, halves 2.93 / 2.82, separate 2.84 / 2.72,
 // gapped 2.06 with G = 64 (512 B), 1.65 / 1.80 with 256, 1.68 / 1.54 with 512 (4 KiB): the
 // cores' hardware prefetchers run kilobytes past what a thread touches, into the other core's
-// part, and each such line then has to move back. At N = 8,440 the same costs 10-20 %.
+// part, and each such line then has to move back. At N = 8,440 the same costs 10-20 %. Later
+// (13 December, 03:20 UTC): alone 1.52, halves 2.54 / 2.43, spaced 1.72 / 2.30, spaced with
+// thread 0 downwards 1.93 / 1.88.
 //   sievelab_split_probe [--n 844] [--gap 512] [--passes 200000] [--reps 3]
 #include <algorithm>
 #include <atomic>
@@ -24,37 +30,59 @@
 #include <thread>
 #include <vector>
 
+#include "core/util/spaced_array.hpp"
+
 namespace {
 
 constexpr int kArrays = 15;
 using Clock = std::chrono::steady_clock;
 
-// the update of one part [begin, end) of the arrays a[0..14]: three kicks, three drifts, the
-// largest displacement (returned, so that nothing is optimised away)
-double pass(double* const* a, std::size_t begin, std::size_t end) {
+// the update of element i of the arrays a[0..14]: three kicks, three drifts; returns the squared
+// displacement (whose largest value is returned by pass, so that nothing is optimised away)
+inline double update(double* const* a, std::size_t i) {
+  a[3][i] += 0.5e-5 * a[0][i] * a[6][i];
+  a[4][i] += 0.5e-5 * a[1][i] * a[6][i];
+  a[5][i] += 0.5e-5 * a[2][i] * a[6][i];
+  a[7][i] += 1e-5 * a[3][i];
+  a[8][i] += 1e-5 * a[4][i];
+  a[9][i] += 1e-5 * a[5][i];
+  const double dx = a[7][i] - a[10][i], dy = a[8][i] - a[11][i], dz = a[9][i] - a[12][i];
+  return dx * dx + dy * dy + dz * dz;
+}
+// one part [begin, end), upwards or from end - 1 down
+double pass(double* const* a, std::size_t begin, std::size_t end, bool down) {
   double largest = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    a[3][i] += 0.5e-5 * a[0][i] * a[6][i];
-    a[4][i] += 0.5e-5 * a[1][i] * a[6][i];
-    a[5][i] += 0.5e-5 * a[2][i] * a[6][i];
-    a[7][i] += 1e-5 * a[3][i];
-    a[8][i] += 1e-5 * a[4][i];
-    a[9][i] += 1e-5 * a[5][i];
-    const double dx = a[7][i] - a[10][i], dy = a[8][i] - a[11][i], dz = a[9][i] - a[12][i];
-    largest = std::max(largest, dx * dx + dy * dy + dz * dz);
-  }
+  if (down)
+    for (std::size_t i = end; i-- > begin;) largest = std::max(largest, update(a, i));
+  else
+    for (std::size_t i = begin; i < end; ++i) largest = std::max(largest, update(a, i));
   return largest;
 }
 
 struct Part {
   double* a[kArrays];
   std::size_t begin, end;
+  bool down = false;  // walk the part from its end down
 };
 
 // Allocates the arrays of one layout; returns each thread's part.
-std::vector<Part> layout(const std::string& kind, std::size_t n, std::size_t gap, std::vector<std::vector<double>>& store) {
+std::vector<Part> layout(const std::string& kind, std::size_t n, std::size_t gap, std::vector<std::vector<double>>& store,
+                         std::vector<sievelab::SpacedArray<double>>& spaced) {
   std::vector<Part> parts(2);
   const std::size_t half = n / 2;
+  if (kind == "spaced" || kind == "spaced_down") {
+    parts[0].down = kind == "spaced_down";
+    spaced.reserve(kArrays);
+    for (int k = 0; k < kArrays; ++k) {
+      spaced.emplace_back(n, 1e-3 * k);
+      parts[0].a[k] = parts[1].a[k] = spaced.back().data();
+    }
+    for (int t = 0; t < 2; ++t) {
+      parts[t].begin = t == 0 ? 0 : half;
+      parts[t].end = t == 0 ? half : n;
+    }
+    return parts;
+  }
   store.reserve(2 * kArrays);  // (the data pointers taken below stay valid either way)
   for (int k = 0; k < kArrays; ++k) {
     if (kind == "separate") {
@@ -88,7 +116,7 @@ std::vector<double> run(const std::vector<Part>& parts, int threads, long passes
       for (long p = 1; p <= passes; ++p) {
         while (go.load(std::memory_order_acquire) < p) {}
         const auto t0 = Clock::now();
-        s += pass(parts[1].a, parts[1].begin, parts[1].end);
+        s += pass(parts[1].a, parts[1].begin, parts[1].end, false);
         seconds[1] += std::chrono::duration<double>(Clock::now() - t0).count();
         done.fetch_add(1, std::memory_order_acq_rel);
       }
@@ -97,7 +125,7 @@ std::vector<double> run(const std::vector<Part>& parts, int threads, long passes
   for (long p = 1; p <= passes; ++p) {
     go.store(p, std::memory_order_release);
     const auto t0 = Clock::now();
-    sink += pass(parts[0].a, parts[0].begin, parts[0].end);
+    sink += pass(parts[0].a, parts[0].begin, parts[0].end, parts[0].down);
     seconds[0] += std::chrono::duration<double>(Clock::now() - t0).count();
     if (threads == 2)
       while (done.load(std::memory_order_acquire) < p) {}
@@ -137,11 +165,13 @@ int main(int argc, char** argv) {
   std::printf("%-28s %14s %14s\n", "layout", "thread 0 us", "thread 1 us");
   struct Case { const char* name; const char* kind; int threads; };
   for (const Case c : {Case{"one thread, its half alone", "halves", 1}, Case{"halves (the step's layout)", "halves", 2},
-                       Case{"gapped", "gapped", 2}, Case{"separate", "separate", 2}}) {
+                       Case{"gapped", "gapped", 2}, Case{"separate", "separate", 2}, Case{"spaced", "spaced", 2},
+                       Case{"spaced, thread 0 downwards", "spaced_down", 2}}) {
     std::vector<double> t0, t1;
     for (int r = 0; r < reps; ++r) {
       std::vector<std::vector<double>> store;
-      const std::vector<Part> parts = layout(c.kind, n, gap, store);
+      std::vector<sievelab::SpacedArray<double>> spaced;
+      const std::vector<Part> parts = layout(c.kind, n, gap, store, spaced);
       const std::vector<double> us = run(parts, c.threads, passes);
       t0.push_back(us[0]);
       t1.push_back(us[1]);

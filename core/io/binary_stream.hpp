@@ -25,8 +25,8 @@ class ByteWriter {
     const auto* c = reinterpret_cast<const char*>(&v);
     bytes_.insert(bytes_.end(), c, c + sizeof(T));
   }
-  template <class T>
-  void put_vec(const std::vector<T>& v) {
+  template <class T, class A>
+  void put_vec(const std::vector<T, A>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(v.size());
     const auto* c = reinterpret_cast<const char*>(v.data());
@@ -52,15 +52,18 @@ class ByteReader {
     std::memcpy(&v, take(sizeof(T)), sizeof(T));
     return v;
   }
-  template <class T>
-  std::vector<T> get_vec() {
+  template <class T, class A = std::allocator<T>>
+  std::vector<T, A> get_vec() {
     static_assert(std::is_trivially_copyable_v<T>);
     const std::uint64_t n = get<std::uint64_t>();
     if (n > (size_ - pos_) / sizeof(T)) throw StateFileError("state file is damaged: a list is longer than the file");
-    std::vector<T> v(n);
+    std::vector<T, A> v(n);
     if (n) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
     return v;
   }
+  // into an array of any allocator (the particles' arrays)
+  template <class V>
+  void get_vec_into(V& v) { v = get_vec<typename V::value_type, typename V::allocator_type>(); }
   std::string get_string() {
     const std::uint64_t n = get<std::uint64_t>();
     if (n > size_ - pos_) throw StateFileError("state file is damaged: a text is longer than the file");

@@ -58,7 +58,7 @@ struct Saved {
   std::vector<ApertureState> apertures;
   std::vector<Sample> curve;
   std::vector<std::string> warnings;
-  std::vector<double> elastic;
+  SpacedArray<double> elastic;
 };
 
 void put_vibration(ByteWriter& out, const Vibration& v) {
@@ -117,7 +117,7 @@ std::vector<char> payload_of(const World& w, const std::string& scene_text) {
   out.put(w.model.scene.vibration.frequency_hz);
   out.put(w.model.scene.vibration.amplitude_m);
   out.put<std::uint64_t>(p.size());
-  for (const std::vector<double>* v : real_arrays(p)) out.put_vec(*v);
+  for (const auto* v : real_arrays(p)) out.put_vec(*v);
   out.put_vec(p.id);
   out.put_vec(p.size_class);
   out.put_vec(p.wall);
@@ -161,12 +161,12 @@ Saved parse_payload(ByteReader& in) {
   s.amplitude_m = in.get<double>();
   const auto n = in.get<std::uint64_t>();
   Particles& p = s.particles;
-  for (std::vector<double>* v : real_arrays(p)) *v = in.get_vec<double>();
-  p.id = in.get_vec<std::uint32_t>();
-  p.size_class = in.get_vec<SizeClass>();
-  p.wall = in.get_vec<WallHistory>();
-  p.wall_live = in.get_vec<std::uint8_t>();
-  for (const std::vector<double>* v : real_arrays(p))
+  for (auto* v : real_arrays(p)) in.get_vec_into(*v);
+  in.get_vec_into(p.id);
+  in.get_vec_into(p.size_class);
+  in.get_vec_into(p.wall);
+  in.get_vec_into(p.wall_live);
+  for (const auto* v : real_arrays(p))
     if (v->size() != n) throw StateFileError("state file is damaged: particle arrays of different lengths");
   if (p.id.size() != n || p.size_class.size() != n || p.wall.size() != n * kWallSlots || p.wall_live.size() != n)
     throw StateFileError("state file is damaged: particle arrays of different lengths");
@@ -193,7 +193,7 @@ Saved parse_payload(ByteReader& in) {
   const auto warnings = in.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < warnings && !in.at_end(); ++k) s.warnings.push_back(in.get_string());
   if (s.warnings.size() != warnings) throw StateFileError("state file is damaged: its warnings are cut short");
-  s.elastic = in.get_vec<double>();
+  in.get_vec_into(s.elastic);
   if (!in.at_end()) throw StateFileError("state file is damaged: bytes after the last record");
   return s;
 }
@@ -249,9 +249,9 @@ void restore_neighbours(World& w, const Saved& saved) {
   State& s = w.state;
   Particles& p = s.particles;
   const std::size_t n = p.size();
-  const std::vector<double> x = p.x, y = p.y, z = p.z;
+  const SpacedArray<double> x = p.x, y = p.y, z = p.z;
   p.x = p.x0; p.y = p.y0; p.z = p.z0;
-  const std::vector<std::uint32_t> ids = p.id;
+  const SpacedArray<std::uint32_t> ids = p.id;
   s.neighbours = VerletList{};
   s.neighbours.skin_m = saved.skin_m;
   s.alive.assign(n, 1);

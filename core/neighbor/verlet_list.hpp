@@ -25,9 +25,10 @@ struct VerletList {
   // in increasing order; [cross_begin[i], offset[i+1]) are those whose partner is in a later block
   std::vector<std::uint32_t> offset;       // (n + 1)
   std::vector<std::uint32_t> owner;        // (pairs)
-  std::vector<std::uint32_t> partner;      // (pairs)
-  std::vector<double> xi;                  // (pairs x 3) tangential history, 0 when not touching
-  std::vector<std::uint8_t> touching;      // (pairs) xi may be non-zero (0: it is zero)
+  // (the arrays the force passes write or read per pair: spaced, see core/util/spaced_array.hpp)
+  SpacedArray<std::uint32_t> partner;      // (pairs)
+  SpacedArray<double> xi;                  // (pairs x 3) tangential history, 0 when not touching
+  SpacedArray<std::uint8_t> touching;      // (pairs) xi may be non-zero (0: it is zero)
   std::vector<std::uint32_t> block_start;  // (blocks + 1) first particle of each block
   std::vector<std::uint32_t> cross_begin;  // (n)
   std::vector<std::uint32_t> cross_slot;   // (n) slot of i's first cross pair; the rest follow

@@ -7,12 +7,12 @@ namespace sievelab {
 namespace {
 // v[k] = old v[perm[k]] for every k in [0, n), items of `stride` elements, in place: cycle by
 // cycle, done marking the items already written.
-template <class T>
-void permute_in_place(std::vector<T>& v, const std::vector<std::uint32_t>& perm, std::vector<std::uint8_t>& done,
+template <class Array>
+void permute_in_place(Array& v, const std::vector<std::uint32_t>& perm, std::vector<std::uint8_t>& done,
                       std::size_t stride) {
   const std::size_t n = perm.size();
   std::fill(done.begin(), done.end(), 0);
-  T held[kWallSlots];
+  typename Array::value_type held[kWallSlots];
   for (std::size_t start = 0; start < n; ++start) {
     if (done[start] || perm[start] == start) continue;
     std::copy_n(&v[start * stride], stride, held);
@@ -52,7 +52,7 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   for (std::uint32_t src : order) done[src] = 1;
   for (std::size_t k = 0; k < n; ++k)
     if (!done[k]) perm.push_back(static_cast<std::uint32_t>(k));
-  std::vector<double>& gathered = spare.gathered;
+  SpacedArray<double>& gathered = spare.gathered;
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
                   &mass, &inv_mass, &inv_inertia, &work_in, &dissipated, &x0, &y0, &z0}) {
     gathered.resize(m);

@@ -1,10 +1,12 @@
-// Particle state as structure of arrays: one std::vector per quantity, all of length n.
+// Particle state as structure of arrays: one array per quantity, all of length n (spaced in
+// memory for the step's two cores, core/util/spaced_array.hpp).
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "core/sim/snapshot.hpp"
+#include "core/util/spaced_array.hpp"
 
 namespace sievelab {
 
@@ -16,24 +18,24 @@ struct WallHistory {
 inline constexpr int kWallSlots = 8;  // contacts with walls and mesh one particle can remember
 
 struct Particles {
-  std::vector<double> x, y, z;          // position, m
-  std::vector<double> vx, vy, vz;       // velocity, m/s
-  std::vector<double> wx, wy, wz;       // angular velocity, rad/s
-  std::vector<double> fx, fy, fz;       // force of the last evaluation, N
-  std::vector<double> tx, ty, tz;       // torque of the last evaluation, N m
-  std::vector<double> radius;           // m
-  std::vector<double> mass;             // kg
-  std::vector<double> inv_mass;         // 1/kg
-  std::vector<double> inv_inertia;      // 1/(kg m^2), solid sphere 2/5 m r^2
-  std::vector<double> work_in;          // J done on it by moving walls and mesh since t = 0
-  std::vector<double> dissipated;       // J lost in its contacts since t = 0 (half of each pair's)
-  std::vector<double> x0, y0, z0;       // position at the last neighbour-list build
-  std::vector<std::uint32_t> id;        // stable id, 0..n0-1 in creation order
-  std::vector<SizeClass> size_class;
-  std::vector<WallHistory> wall;        // (n x kWallSlots)
+  SpacedArray<double> x, y, z;          // position, m
+  SpacedArray<double> vx, vy, vz;       // velocity, m/s
+  SpacedArray<double> wx, wy, wz;       // angular velocity, rad/s
+  SpacedArray<double> fx, fy, fz;       // force of the last evaluation, N
+  SpacedArray<double> tx, ty, tz;       // torque of the last evaluation, N m
+  SpacedArray<double> radius;           // m
+  SpacedArray<double> mass;             // kg
+  SpacedArray<double> inv_mass;         // 1/kg
+  SpacedArray<double> inv_inertia;      // 1/(kg m^2), solid sphere 2/5 m r^2
+  SpacedArray<double> work_in;          // J done on it by moving walls and mesh since t = 0
+  SpacedArray<double> dissipated;       // J lost in its contacts since t = 0 (half of each pair's)
+  SpacedArray<double> x0, y0, z0;       // position at the last neighbour-list build
+  SpacedArray<std::uint32_t> id;        // stable id, 0..n0-1 in creation order
+  SpacedArray<SizeClass> size_class;
+  SpacedArray<WallHistory> wall;        // (n x kWallSlots)
   // (n) every used slot of particle i is below wall_live[i] (0: skip them); the step keeps the
   // used slots first and wall_live their count, anything else may leave holes below the bound
-  std::vector<std::uint8_t> wall_live;
+  SpacedArray<std::uint8_t> wall_live;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
@@ -45,7 +47,7 @@ struct Particles {
   struct Spare {
     std::vector<std::uint32_t> perm;
     std::vector<std::uint8_t> done;
-    std::vector<double> gathered;  // one array of doubles, gathered into order, then swapped in
+    SpacedArray<double> gathered;  // one array of doubles, gathered into order, then swapped in
   } spare;
 };
 

@@ -133,8 +133,8 @@ Snapshot Simulation::snapshot() const {
     s.radius_m[i] = static_cast<float>(p.radius[i]);
     s.speed_mps[i] = static_cast<float>(std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
   }
-  s.size_class = p.size_class;
-  s.id = p.id;
+  s.size_class.assign(p.size_class.begin(), p.size_class.end());
+  s.id.assign(p.id.begin(), p.id.end());
   s.mesh = w.model.mesh;
   s.mesh_z_m = w.state.vibration.z_m();
   s.column_enabled = w.model.column;

@@ -181,32 +181,52 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
   }
 }
 
+// On more than one thread, the loops whose order changes no result walk the first half of the
+// blocks downwards, away from the blocks after them: with the arrays spaced
+// (core/util/spaced_array.hpp), a core's prefetchers then run into free memory, not into the
+// other core's part (floor bed, 844 spheres, two threads: 7 % faster). On one thread the
+// reversed loops cost 2 %, so they walk up there.
+inline bool walks_down(const World& w, int block) {
+  return w.model.threads > 1 && 2 * block + 1 < w.state.neighbours.blocks();
+}
+
 // v += h f / m over [begin, end) for one component. One quantity per loop: a few arrays, which
 // the compiler vectorises (a loop over all twenty would not be).
 inline void kick(double* __restrict v, const double* __restrict f, const double* __restrict inv_m, double h,
-                 std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) v[i] += h * f[i] * inv_m[i];
+                 std::size_t begin, std::size_t end, bool down) {
+  if (down)
+    for (std::size_t i = end; i-- > begin;) v[i] += h * f[i] * inv_m[i];
+  else
+    for (std::size_t i = begin; i < end; ++i) v[i] += h * f[i] * inv_m[i];
 }
 // Both for one component of the translation: v += h f / m, then x += dt v.
 inline void kick_and_drift(double* __restrict v, double* __restrict x, const double* __restrict f,
-                           const double* __restrict inv_m, double h, double dt, std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) {
-    v[i] += h * f[i] * inv_m[i];
-    x[i] += dt * v[i];
+                           const double* __restrict inv_m, double h, double dt, std::size_t begin, std::size_t end,
+                           bool down) {
+  if (down) {
+    for (std::size_t i = end; i-- > begin;) {
+      v[i] += h * f[i] * inv_m[i];
+      x[i] += dt * v[i];
+    }
+  } else {
+    for (std::size_t i = begin; i < end; ++i) {
+      v[i] += h * f[i] * inv_m[i];
+      x[i] += dt * v[i];
+    }
   }
 }
 // Half a kick of the angular velocities of particles [begin, end).
-inline void spin_kick(const View& p, double h, std::size_t begin, std::size_t end) {
-  kick(p.wx, p.tx, p.inv_inertia, h, begin, end);
-  kick(p.wy, p.ty, p.inv_inertia, h, begin, end);
-  kick(p.wz, p.tz, p.inv_inertia, h, begin, end);
+inline void spin_kick(const View& p, double h, std::size_t begin, std::size_t end, bool down) {
+  kick(p.wx, p.tx, p.inv_inertia, h, begin, end, down);
+  kick(p.wy, p.ty, p.inv_inertia, h, begin, end, down);
+  kick(p.wz, p.tz, p.inv_inertia, h, begin, end, down);
 }
 // Half a kick of particles [begin, end): velocities and angular velocities.
-inline void half_kick(const View& p, double h, std::size_t begin, std::size_t end) {
-  kick(p.vx, p.fx, p.inv_mass, h, begin, end);
-  kick(p.vy, p.fy, p.inv_mass, h, begin, end);
-  kick(p.vz, p.fz, p.inv_mass, h, begin, end);
-  spin_kick(p, h, begin, end);
+inline void half_kick(const View& p, double h, std::size_t begin, std::size_t end, bool down) {
+  kick(p.vx, p.fx, p.inv_mass, h, begin, end, down);
+  kick(p.vy, p.fy, p.inv_mass, h, begin, end, down);
+  kick(p.vz, p.fz, p.inv_mass, h, begin, end, down);
+  spin_kick(p, h, begin, end, down);
 }
 
 // Walls, shutter, planes and mesh of one particle, in a fixed order. Mesh kind, column and
@@ -390,7 +410,7 @@ template <int Kind, bool Column, bool Planes>
   if (!pc.kick) return;
   // 5. the second half kick, in a loop of its own (vectorised, see kick): no pair of this pass
   // reads a velocity once its owner is done, so kicking each particle there or here is the same
-  half_kick(v, h, begin, end);
+  half_kick(v, h, begin, end, walks_down(w, block));
   // 6. the sieve's cases, flagged for the serial pass (sieve()) that acts on them
   const double top = w.model.domain_top_m, bottom = w.model.domain_bottom_m;
   bool flag = false;
@@ -521,14 +541,17 @@ void force_passes(World& w, Guard& guard, bool kick) {
 
 // Pass A over one block: kick and drift, the largest displacement since the list was built,
 // whether all is finite.
-[[gnu::flatten]] SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, std::uint32_t begin, std::uint32_t end) {
+[[gnu::flatten]] SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, int block) {
+  const VerletList& list = w.state.neighbours;
+  const std::uint32_t begin = list.block_start[block], end = list.block_start[block + 1];
+  const bool down = walks_down(w, block);
   Particles& particles = w.state.particles;
   const double dt = w.model.dt_s, h = 0.5 * dt;
   const View p = view_of(particles, w.state.neighbours);
-  kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end);
-  kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end);
-  kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end);
-  spin_kick(p, h, begin, end);
+  kick_and_drift(p.vx, p.x, p.fx, p.inv_mass, h, dt, begin, end, down);
+  kick_and_drift(p.vy, p.y, p.fy, p.inv_mass, h, dt, begin, end, down);
+  kick_and_drift(p.vz, p.z, p.fz, p.inv_mass, h, dt, begin, end, down);
+  spin_kick(p, h, begin, end, down);
   // the largest displacement since the list was built; whether all is finite (|x| <= max is
   // false for inf and NaN), without a branch per particle
   const double *__restrict x0 = particles.x0.data(), *__restrict y0 = particles.y0.data(), *__restrict z0 = particles.z0.data();
@@ -563,7 +586,7 @@ void kick_drift(World& w, Guard& guard) {
   const VerletList& list = w.state.neighbours;
   std::array<Guard, kMaxThreads>& parts = w.thread_guards;
   const int blocks = list.blocks();
-  w.pool->run_tasks(blocks, [&](int b) { parts[b] = kick_drift_block(w, list.block_start[b], list.block_start[b + 1]); });
+  w.pool->run_tasks(blocks, [&](int b) { parts[b] = kick_drift_block(w, b); });
   for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
 }
 

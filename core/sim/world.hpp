@@ -99,7 +99,7 @@ class World {
   // results of the pairs that cross blocks (core/sim/step.cpp), (cross pairs x 8): force on the
   // owner (3), n x F_t (3), half the dissipated and half the elastic energy
   std::vector<double> cross_out;
-  std::vector<double> elastic;          // (n) elastic energy in the particle's contacts (pairs halved)
+  SpacedArray<double> elastic;        // (n) elastic energy in the particle's contacts (pairs halved)
   std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
   // Pair constants of the list build constants_build, pair k's at base[pair_kind[k]]: when the
   // particles come in at most kMaxSpecies kinds (radius and mass, bit for bit), base is

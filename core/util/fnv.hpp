@@ -13,8 +13,8 @@ class Fnv {
     const auto* c = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ c[i]) * 1099511628211ull;
   }
-  template <class T>
-  void vec(const std::vector<T>& v) { bytes(v.data(), v.size() * sizeof(T)); }
+  template <class T, class A>
+  void vec(const std::vector<T, A>& v) { bytes(v.data(), v.size() * sizeof(T)); }
   template <class T>
   void value(const T& v) { bytes(&v, sizeof(T)); }
   std::uint64_t get() const { return h_; }
