@@ -40,6 +40,7 @@ if(SIEVELAB_CPU_CLONES AND NOT SIEVELAB_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL 
   add_compile_definitions(SIEVELAB_USE_CPU_CLONES)
 endif()
 if(SIEVELAB_SANITIZE)
+  add_compile_definitions(SIEVELAB_NO_FLATTEN)  # (core/util/cpu_clones.hpp)
   add_compile_options(-fsanitize=${SIEVELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SIEVELAB_SANITIZE})
   # GCC 12's -Wmaybe-uninitialized misfires on std::optional and std::regex internals once ASan

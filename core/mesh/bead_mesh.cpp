@@ -10,7 +10,7 @@
 
 namespace sievelab {
 
-[[gnu::flatten]] SIEVELAB_CPU_CLONES void bead_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void bead_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
   const double rb = 0.5 * g.bead_diameter_m;
   const double reach = r + rb;
   if (std::abs(c.z()) >= reach) return;  // bead centres lie in z = 0

@@ -71,7 +71,7 @@ void emit(MeshContactList& list, std::uint64_t feature, const Vec3& normal, doub
 
 }  // namespace
 
-[[gnu::flatten]] SIEVELAB_CPU_CLONES void plate_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void plate_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
   const double h = 0.5 * g.wire_m;
   if (std::abs(c.z()) - h >= r) return;  // outside the slab's reach
   const double a = 0.5 * g.aperture_m;

@@ -176,7 +176,7 @@ double sphere_wire_hertz_radius_m(double r, double wire_radius_m) {
   return std::sqrt(r * (r * wire_radius_m / (r + wire_radius_m)));
 }
 
-[[gnu::flatten]] SIEVELAB_CPU_CLONES void woven_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void woven_contacts(const MeshGeometry& g, const Vec3& c, double r, MeshContactList& list) {
   const double wire_radius = 0.5 * g.wire_m;
   const double reach = r + wire_radius;  // contact when centre-line distance < reach
   // Bounding slab of every wire in z: the centre lines stay within |z| <= p.

@@ -157,7 +157,7 @@ inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstan
 
 // Pass B: the cross pairs owned by particles [begin, end), results into their slots
 // (force on the owner, n x F_t, half the dissipated and half the elastic energy).
-[[gnu::flatten]] SIEVELAB_CPU_CLONES void cross_pairs(World& w, std::uint32_t begin, std::uint32_t end, Guard& guard) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void cross_pairs(World& w, std::uint32_t begin, std::uint32_t end, Guard& guard) {
   Particles& particles = w.state.particles;
   VerletList& list = w.state.neighbours;
   const View p = view_of(particles, list);
@@ -283,7 +283,7 @@ int wall_hits(const Model& model, const View& p, const PassConstants& pc, std::s
 // flatten: the contact law, the pair and the wall code inlined into the loop (the mesh
 // kernels, in their own files, are not).
 template <int Kind, bool Column, bool Planes>
-[[gnu::flatten]] SIEVELAB_CPU_CLONES void block_pass(World& w, const PassConstants& pc, int block, Guard& guard) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void block_pass(World& w, const PassConstants& pc, int block, Guard& guard) {
   Particles& p = w.state.particles;
   VerletList& list = w.state.neighbours;
   const ContactLaw& plaw = w.model.particle_law;
@@ -541,7 +541,7 @@ void force_passes(World& w, Guard& guard, bool kick) {
 
 // Pass A over one block: kick and drift, the largest displacement since the list was built,
 // whether all is finite.
-[[gnu::flatten]] SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, int block) {
+SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, int block) {
   const VerletList& list = w.state.neighbours;
   const std::uint32_t begin = list.block_start[block], end = list.block_start[block + 1];
   const bool down = walks_down(w, block);

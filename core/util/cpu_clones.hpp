@@ -20,6 +20,16 @@
 #define SIEVELAB_CPU_CLONES
 #endif
 
+// SIEVELAB_FLATTEN: everything a hot loop calls inlined into it (GCC's flatten). Sanitizer
+// builds leave it out (CMakeLists.txt defines SIEVELAB_NO_FLATTEN): they check what the code
+// does, not how it is inlined, and with it GCC took 323 s to compile step.cpp under
+// ASan+UBSan, the long pole of CI.
+#ifdef SIEVELAB_NO_FLATTEN
+#define SIEVELAB_FLATTEN
+#else
+#define SIEVELAB_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace sievelab {
 
 // Which of the clones this process runs: "x86-64-v4", "x86-64-v3", "x86-64" (the portable
