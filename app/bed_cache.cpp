@@ -116,15 +116,17 @@ std::string BedCache::store(const Simulation& sim, const std::string& key) const
   return {};
 }
 
-BedCache::Settled BedCache::settle(Simulation& sim, const Scene& scene) const {
+BedCache::Settled BedCache::settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling) const {
   Settled out;
   if (sim.settled()) return out;  // nothing to settle (particles.settle = false)
   const std::string key = enabled() ? key_of(sim, scene) : std::string();
   out.from_cache = load(sim, scene, key);
   if (out.from_cache) return out;
+  if (before_settling) before_settling();
   sim.settle();
   if (enabled()) {
     const std::string why = store(sim, key);
+    out.stored = why.empty();
     if (!why.empty()) out.note = "the settled bed was not cached: " + why;
   }
   return out;

@@ -19,6 +19,7 @@
 // turns it off for one run.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/model/scene.hpp"
@@ -47,12 +48,14 @@ class BedCache {
   // or why the entry could not be written (the run goes on without it).
   std::string store(const Simulation& sim, const std::string& key) const;
   // Settles sim's bed (sim built from scene), or loads it when the cache holds it, and stores
-  // a bed it settled. StabilityError from settling passes through.
+  // a bed it settled; before_settling is called first when the bed must settle (a progress
+  // line: that takes seconds). StabilityError from settling passes through.
   struct Settled {
     bool from_cache = false;
+    bool stored = false;
     std::string note;  // why a settled bed could not be stored (empty: it was, or no cache)
   };
-  Settled settle(Simulation& sim, const Scene& scene) const;
+  Settled settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling = {}) const;
   // The entry's file.
   std::filesystem::path entry(const std::string& key) const;
 

@@ -301,10 +301,21 @@ int run_command(const RunOptions& options) {
     RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
     if (!options.resume) {
       const auto settle_start = Clock::now();
-      const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene);
+      const bool generated = !sim->settled();
+      const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene, [&] {
+        progress.message(options.bed_cache_dir.empty()
+                             ? "sievelab run: settling the bed on the closed shutter"
+                             : "sievelab run: settling the bed on the closed shutter (once per scene: later runs with "
+                               "any vibration load it from the settled-bed cache)");
+      });
       summary.bed_from_cache = bed.from_cache;
       if (!bed.note.empty()) std::fprintf(stderr, "sievelab run: note: %s\n", bed.note.c_str());
       summary.settle_wall_time_s = seconds_since(settle_start);
+      if (bed.from_cache)
+        progress.message("sievelab run: the settled bed from the cache (" + options.bed_cache_dir + ")");
+      else if (generated)
+        progress.message("sievelab run: bed settled in " + short_number(summary.settle_wall_time_s) + " s" +
+                         (bed.stored ? ", kept in the settled-bed cache" : ""));
       write_apertures(dir / "apertures.csv", sim->apertures());
     }
     if (!options.vtk_dir.empty())

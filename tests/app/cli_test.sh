@@ -208,6 +208,10 @@ bed_cache)
   SIEVELAB_BED_CACHE=$work/not_a_dir/beds expect 0 "$bin" run "$sc" --out unwritable $short
   mentions err.txt "the settled bed was not cached"
   same_run first unwritable "with a cache that cannot be written"
+  expect 0 "$bin" run "$sc" --out told --set time.duration_s=0.01  # says where its bed came from
+  mentions out.txt "the settled bed from the cache"
+  expect 0 "$bin" run "$sc" --out told_anew --set time.duration_s=0.01 --no-bed-cache
+  mentions out.txt "settling the bed"; mentions out.txt "bed settled in"
   ;;
 frames_flags)
   if [ "$render" = norender ]; then
