@@ -65,17 +65,19 @@ std::uint64_t hash_after(const Scene& s, int threads, int steps) {
 
 // Bitwise determinism: the same scene and seed hash the same, run after run, and on 1 and 2
 // threads (the force loop splits work but every item is computed and summed the same way).
-TEST(Determinism, SameHashRunAfterRunAndAcrossThreads) {
-  for (MeshKind kind : {MeshKind::floor, MeshKind::woven}) {
-    const Scene s = small_bed(kind);
-    const std::uint64_t one = hash_after(s, 1, 3000);
-    EXPECT_EQ(one, hash_after(s, 1, 3000)) << to_string(kind);
-    EXPECT_EQ(one, hash_after(s, 2, 3000)) << to_string(kind);
-    Scene other = s;
-    other.particles.seed = 8;
-    EXPECT_NE(one, hash_after(other, 1, 3000)) << "the hash must see the state";
-  }
+// One test per mesh, so that they run side by side (CI's ThreadSanitizer build runs the woven
+// one, whose step has everything the floor's has and the mesh besides).
+void expect_deterministic(MeshKind kind) {
+  const Scene s = small_bed(kind);
+  const std::uint64_t one = hash_after(s, 1, 3000);
+  EXPECT_EQ(one, hash_after(s, 1, 3000)) << to_string(kind);
+  EXPECT_EQ(one, hash_after(s, 2, 3000)) << to_string(kind);
+  Scene other = s;
+  other.particles.seed = 8;
+  EXPECT_NE(one, hash_after(other, 1, 3000)) << "the hash must see the state";
 }
+TEST(Determinism, SameHashRunAfterRunAndAcrossThreadsOnTheFloor) { expect_deterministic(MeshKind::floor); }
+TEST(Determinism, SameHashRunAfterRunAndAcrossThreadsOnTheWovenMesh) { expect_deterministic(MeshKind::woven); }
 
 // Settling ends with the bed at rest on the shutter, and time starts at 0 with R = 1.
 TEST(Settle, BedComesToRestAndStartsAtZero) {
