@@ -7,6 +7,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "app/number_format.hpp"
 #include "app/run_resume.hpp"
 #include "core/io/binary_stream.hpp"
 #include "core/sim/simulation.hpp"
@@ -38,12 +39,6 @@ std::uint64_t program_fingerprint() {
   return value;
 }
 
-std::string hex64(std::uint64_t v) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
 }  // namespace
 
 fs::path default_bed_cache_dir() {
@@ -64,7 +59,7 @@ std::string BedCache::key_of(const Simulation& sim, const Scene& scene) {
   bed.output = OutputSection{};
   char tail[96];
   std::snprintf(tail, sizeof tail, "# settled-bed cache: dt_s = %a, program %s\n", sim.time_step().dt_s,
-                hex64(program_fingerprint()).c_str());
+                format_hex64(program_fingerprint()).c_str());
   std::string key = scene_identity(bed) + tail;
   for (const std::string& w : sim.warnings()) key += "# warning: " + w + "\n";
   return key;
@@ -73,11 +68,10 @@ std::string BedCache::key_of(const Simulation& sim, const Scene& scene) {
 fs::path BedCache::entry(const std::string& key) const {
   Fnv h;
   h.bytes(key.data(), key.size());
-  return dir_ / (hex64(h.get()) + ".bed");
+  return dir_ / (format_hex64(h.get()) + ".bed");
 }
 
 bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key) const {
-  if (!enabled() || program_fingerprint() == 0 || sim.settled()) return false;
   const fs::path path = entry(key);
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
@@ -91,7 +85,6 @@ bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key)
 }
 
 std::string BedCache::store(const Simulation& sim, const std::string& key) const {
-  if (!enabled() || program_fingerprint() == 0) return {};
   const fs::path path = entry(key);
   // this process's own name first, then one rename: runs storing the same bed at once each
   // write their own file, and a reader finds a whole entry or none
@@ -119,12 +112,15 @@ std::string BedCache::store(const Simulation& sim, const std::string& key) const
 BedCache::Settled BedCache::settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling) const {
   Settled out;
   if (sim.settled()) return out;  // nothing to settle (particles.settle = false)
-  const std::string key = enabled() ? key_of(sim, scene) : std::string();
-  out.from_cache = load(sim, scene, key);
+  // (a program that cannot fingerprint itself uses no cache: the bed could be another build's)
+  const bool cached = !dir_.empty() && program_fingerprint() != 0;
+  const std::string key = cached ? key_of(sim, scene) : std::string();
+  out.from_cache = cached && load(sim, scene, key);
   if (out.from_cache) return out;
   if (before_settling) before_settling();
   sim.settle();
-  if (enabled()) {
+  out.settled = true;
+  if (cached) {
     const std::string why = store(sim, key);
     out.stored = why.empty();
     if (!why.empty()) out.note = "the settled bed was not cached: " + why;

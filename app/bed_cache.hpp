@@ -34,32 +34,32 @@ std::filesystem::path default_bed_cache_dir();
 
 class BedCache {
  public:
-  explicit BedCache(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  bool enabled() const { return !dir_.empty(); }
+  explicit BedCache(std::filesystem::path dir) : dir_(std::move(dir)) {}  // empty: no cache
 
+  struct Settled {
+    bool from_cache = false;  // the bed was loaded
+    bool settled = false;     // the bed settled in this call
+    bool stored = false;      // ... and was written to the cache
+    std::string note;         // why a settled bed could not be stored (empty: it was, or no cache)
+  };
+  // Settles sim's bed (sim built from scene, not stepped), or loads it when the cache holds it,
+  // and stores a bed it settled; before_settling is called first when the bed must settle (a
+  // progress line: that takes seconds). Nothing to do for a bed that needs no settling.
+  // StabilityError from settling passes through.
+  Settled settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling = {}) const;
+
+ private:
   // The key of sim's bed: sim built from scene, not yet settled (its warnings so far are part
   // of it: building the bed warns of things, such as an allowed unstable dt, that can depend on
   // the vibration, and a hit must carry the warnings this scene gives).
   static std::string key_of(const Simulation& sim, const Scene& scene);
-  // Loads the bed stored under key into sim (built from scene, not yet settled) and restarts
-  // scene's vibration at t = 0. False on a miss; sim is then unchanged.
-  bool load(Simulation& sim, const Scene& scene, const std::string& key) const;
-  // Stores sim's bed, just settled (t = 0, no step since), under key. Returns an empty string,
-  // or why the entry could not be written (the run goes on without it).
-  std::string store(const Simulation& sim, const std::string& key) const;
-  // Settles sim's bed (sim built from scene), or loads it when the cache holds it, and stores
-  // a bed it settled; before_settling is called first when the bed must settle (a progress
-  // line: that takes seconds). StabilityError from settling passes through.
-  struct Settled {
-    bool from_cache = false;
-    bool stored = false;
-    std::string note;  // why a settled bed could not be stored (empty: it was, or no cache)
-  };
-  Settled settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling = {}) const;
-  // The entry's file.
   std::filesystem::path entry(const std::string& key) const;
+  // Loads the bed stored under key and restarts scene's vibration at t = 0; false on a miss
+  // (sim unchanged then).
+  bool load(Simulation& sim, const Scene& scene, const std::string& key) const;
+  // Stores sim's bed, just settled, under key: an empty string, or why it could not.
+  std::string store(const Simulation& sim, const std::string& key) const;
 
- private:
   std::filesystem::path dir_;
 };
 

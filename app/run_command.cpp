@@ -11,6 +11,7 @@
 #include "app/bed_cache.hpp"
 #include "app/csv_outputs.hpp"
 #include "app/interrupt_guard.hpp"
+#include "app/number_format.hpp"
 #include "app/presets.hpp"
 #include "app/progress.hpp"
 #include "app/run_resume.hpp"
@@ -186,12 +187,6 @@ void fill_from_simulation(RunSummary& summary, const Simulation& sim) {
   summary.warnings = sim.warnings();
 }
 
-std::string hex_hash(std::uint64_t h) {
-  char text[20];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
-
 // Flags that cannot go together with --resume, or are out of range; throws UsageError.
 void check_run_flags(const RunOptions& o) {
   if (o.checkpoint_every_s < 0) throw UsageError("--checkpoint-every must be a positive number of simulated seconds");
@@ -291,7 +286,7 @@ int run_command(const RunOptions& options) {
     summary.state_saved = true;
   };
   const auto account_state = [&] {  // the summary's record of the state it ends with
-    summary.state_hash = hex_hash(sim->state_hash());
+    summary.state_hash = format_hex64(sim->state_hash());
     summary.samples = sim->snapshot().curve.size();
   };
   InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
@@ -301,7 +296,6 @@ int run_command(const RunOptions& options) {
     RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
     if (!options.resume) {
       const auto settle_start = Clock::now();
-      const bool generated = !sim->settled();
       const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene, [&] {
         progress.message(options.bed_cache_dir.empty()
                              ? "sievelab run: settling the bed on the closed shutter"
@@ -313,7 +307,7 @@ int run_command(const RunOptions& options) {
       summary.settle_wall_time_s = seconds_since(settle_start);
       if (bed.from_cache)
         progress.message("sievelab run: the settled bed from the cache (" + options.bed_cache_dir + ")");
-      else if (generated)
+      else if (bed.settled)
         progress.message("sievelab run: bed settled in " + short_number(summary.settle_wall_time_s) + " s" +
                          (bed.stored ? ", kept in the settled-bed cache" : ""));
       write_apertures(dir / "apertures.csv", sim->apertures());
