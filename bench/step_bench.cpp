@@ -83,13 +83,16 @@ BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
 BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
     ->Args({kFloor, 1, 1, kGeneric})->Args({kFloor, 1, 1, kFrictionless})
     ->UseRealTime()->MinTime(1.0);
-// Cost against N: 8,440 and 84,400 particles in columns of 10x and 100x the area.
+// Cost against N: 844, 8,440 and 84,400 particles in columns of 1x, 10x and 100x the area,
+// each over the same window, one vibration cycle (1/28 s: 3,571 steps) after the warm-up.
+// The bed's contacts change over a cycle (it rests on the floor, is thrown, lands): a fixed
+// number of steps at each N, not a minimum time, compares the same motion.
+constexpr int kCycleSteps = 3571;
 BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
+    ->Args({kFloor, 1, 1, kSpecialised})->Args({kFloor, 1, 2, kSpecialised})
     ->Args({kFloor, 10, 1, kSpecialised})->Args({kFloor, 10, 2, kSpecialised})
-    ->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_Step)->ArgNames({"mesh", "K", "threads", "variant"})
     ->Args({kFloor, 100, 1, kSpecialised})->Args({kFloor, 100, 2, kSpecialised})
-    ->UseRealTime()->Iterations(200);
+    ->UseRealTime()->Iterations(kCycleSteps);
 
 }  // namespace
 

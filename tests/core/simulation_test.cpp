@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "core/sim/world.hpp"
 #include "test_scenes.hpp"
@@ -115,6 +117,36 @@ TEST(Settle, RestartedVibrationIsTheSameAsSettlingForIt) {
   EXPECT_EQ(restarted.mesh_z_m(), settled.mesh_z_m());
   EXPECT_NE(restarted.mesh_z_m(), 0.0);
   EXPECT_THROW(restarted.restart_vibration(28, 1.5e-3), std::logic_error);
+}
+
+// The stability guard stops the step at a position or velocity that is not finite and names
+// the particle. Pass A's scan runs in lanes of eight and a tail: a bad value is caught wherever
+// it lies (20 particles are two blocks of 10, each eight in lanes and two in the tail), NaN or
+// an infinity, in a velocity component or a position. (The spin is not scanned: a NaN torque
+// comes from a contact whose force is NaN too, and a free particle's spin moves nothing.)
+TEST(StabilityGuard, NonFiniteStateStopsAndNamesTheParticle) {
+  Scene s = test::empty_scene();
+  for (int k = 0; k < 20; ++k) s.particle.push_back(test::ball(0.05 * (k % 5), 0.05 * (k / 5), 0.1, 0, 0, 0, 0.01));
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  for (int threads : {1, 2})
+    for (std::size_t bad : {0u, 5u, 9u, 13u, 19u})
+      for (int what = 0; what < 3; ++what) {
+        Simulation sim(s, SimulationOptions{threads, false});
+        for (int k = 0; k < 3; ++k) sim.step();  // finite: no stop
+        Particles& p = sim.world().state.particles;
+        ASSERT_EQ(p.size(), 20u);
+        if (what == 0) p.vx[bad] = nan;
+        if (what == 1) p.vz[bad] = -inf;
+        if (what == 2) p.y[bad] = inf;
+        const long id = p.id[bad];
+        try {
+          for (int k = 0; k < 3; ++k) sim.step();
+          ADD_FAILURE() << "no stop: particle " << bad << ", case " << what << ", " << threads << " thread(s)";
+        } catch (const StabilityError& e) {
+          EXPECT_EQ(e.particle_id(), id) << "particle " << bad << ", case " << what;
+          EXPECT_NE(std::string(e.what()).find("not a number"), std::string::npos) << e.what();
+        }
+      }
 }
 
 }  // namespace
