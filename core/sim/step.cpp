@@ -189,30 +189,29 @@ inline bool walks_down(const World& w, int block) {
   return w.model.threads > 1 && 2 * block + 1 < w.state.neighbours.blocks();
 }
 
+// body(i) for every i in [begin, end), downwards or upwards: for the loops whose order changes
+// no result (see walks_down).
+template <class Body>
+inline void for_each_index(std::size_t begin, std::size_t end, bool down, Body&& body) {
+  if (down)
+    for (std::size_t i = end; i-- > begin;) body(i);
+  else
+    for (std::size_t i = begin; i < end; ++i) body(i);
+}
 // v += h f / m over [begin, end) for one component. One quantity per loop: a few arrays, which
 // the compiler vectorises (a loop over all twenty would not be).
 inline void kick(double* __restrict v, const double* __restrict f, const double* __restrict inv_m, double h,
                  std::size_t begin, std::size_t end, bool down) {
-  if (down)
-    for (std::size_t i = end; i-- > begin;) v[i] += h * f[i] * inv_m[i];
-  else
-    for (std::size_t i = begin; i < end; ++i) v[i] += h * f[i] * inv_m[i];
+  for_each_index(begin, end, down, [=](std::size_t i) { v[i] += h * f[i] * inv_m[i]; });
 }
 // Both for one component of the translation: v += h f / m, then x += dt v.
 inline void kick_and_drift(double* __restrict v, double* __restrict x, const double* __restrict f,
                            const double* __restrict inv_m, double h, double dt, std::size_t begin, std::size_t end,
                            bool down) {
-  if (down) {
-    for (std::size_t i = end; i-- > begin;) {
-      v[i] += h * f[i] * inv_m[i];
-      x[i] += dt * v[i];
-    }
-  } else {
-    for (std::size_t i = begin; i < end; ++i) {
-      v[i] += h * f[i] * inv_m[i];
-      x[i] += dt * v[i];
-    }
-  }
+  for_each_index(begin, end, down, [=](std::size_t i) {
+    v[i] += h * f[i] * inv_m[i];
+    x[i] += dt * v[i];
+  });
 }
 // Half a kick of the angular velocities of particles [begin, end).
 inline void spin_kick(const View& p, double h, std::size_t begin, std::size_t end, bool down) {
@@ -560,26 +559,24 @@ SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES Guard kick_drift_block(World& w, int block)
   // In kLanes running maxima, lane l taking every kLanes-th particle, so that the compiler
   // vectorises the scan (one running maximum is a chain it leaves scalar; the lanes made the
   // floor bed's step 5 % faster). For finite values the largest is the largest in any order,
-  // and a NaN stops the step whatever the maximum. Finiteness without a compare: 0 * d2 + 0 * (vx + vy + vz) is
-  // 0 (or -0) for finite values and NaN for an infinity or a NaN, and a NaN stays in a sum.
+  // and a NaN stops the step whatever the maximum. Finiteness without a compare:
+  // 0 * d2 + 0 * (vx + vy + vz) is 0 (or -0) for finite values and NaN for an infinity or a
+  // NaN, and a NaN stays in a sum.
   constexpr std::size_t kLanes = 8;
   double lane_max[kLanes] = {}, lane_poison[kLanes] = {};
+  const auto scan = [&](std::size_t l, std::size_t q) {
+    const double d2 = disp2(q);
+    lane_max[l] = d2 > lane_max[l] ? d2 : lane_max[l];
+    lane_poison[l] += 0.0 * d2 + 0.0 * (p.vx[q] + p.vy[q] + p.vz[q]);
+  };
   std::size_t i = begin;
   for (; i + kLanes <= end; i += kLanes)
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const double d2 = disp2(i + l);
-      lane_max[l] = d2 > lane_max[l] ? d2 : lane_max[l];
-      lane_poison[l] += 0.0 * d2 + 0.0 * (p.vx[i + l] + p.vy[i + l] + p.vz[i + l]);
-    }
+    for (std::size_t l = 0; l < kLanes; ++l) scan(l, i + l);
+  for (std::size_t l = 0; i < end; ++i, ++l) scan(l, i);  // the tail, into the first lanes
   double max_d2 = 0, poison = 0;
   for (std::size_t l = 0; l < kLanes; ++l) {
     max_d2 = lane_max[l] > max_d2 ? lane_max[l] : max_d2;
     poison += lane_poison[l];
-  }
-  for (; i < end; ++i) {
-    const double d2 = disp2(i);
-    max_d2 = d2 > max_d2 ? d2 : max_d2;
-    poison += 0.0 * d2 + 0.0 * (p.vx[i] + p.vy[i] + p.vz[i]);
   }
   const bool finite = poison == 0;
   Guard local;  // (see force_passes)
