@@ -16,35 +16,42 @@ endif()
 # Everything of the command line but main(): scene files, the run loop, the output writers.
 # Linked by tests/app (app_tests) and by the window, which loads and saves scenes too.
 add_library(sievelab_app_lib STATIC
-  number_format.cpp
-  scene_keys.cpp
-  scene_file.cpp
-  toml_guard.cpp
-  scene_writer.cpp
-  scene_consistency.cpp
-  presets.cpp
-  csv_outputs.cpp
-  summary_json.cpp
-  progress.cpp
-  frame_hook.cpp
-  bed_cache.cpp
-  run_command.cpp
-  run_resume.cpp
-  vtk_geometry.cpp
-  vtk_writer.cpp
-  converge_study.cpp
-  converge_command.cpp
+  # scene files: the schema of keys, the reader and writer, consistency, presets
+  scene/scene_keys.cpp
+  scene/toml_guard.cpp
+  scene/scene_file.cpp
+  scene/scene_writer.cpp
+  scene/scene_consistency.cpp
+  scene/presets.cpp
+  # outputs: CSV, summary.json, VTK, frames, progress, number formats
+  outputs/number_format.cpp
+  outputs/csv_outputs.cpp
+  outputs/summary_json.cpp
+  outputs/progress.cpp
+  outputs/frame_hook.cpp
+  outputs/vtk_geometry.cpp
+  outputs/vtk_writer.cpp
+  # the settled-bed cache
+  cache/bed_cache.cpp
+  # commands: run (and resume), check and the listings, converge
+  commands/run_command.cpp
+  commands/run_resume.cpp
+  commands/info_commands.cpp
+  commands/converge_study.cpp
+  commands/converge_command.cpp
+  # sweep: grids of runs and their aggregate
+  sweep/sweep_grid.cpp
+  sweep/sweep_aggregate.cpp
+  sweep/sweep_runner.cpp
+  sweep/sweep_command.cpp
+  # report: HTML over a sweep
+  report/report_snapshot.cpp
+  report/report_figures.cpp
+  report/report_html.cpp
+  report/report_command.cpp
+  # export: the LIGGGHTS deck and STL meshes
   export/stl_mesh.cpp
-  export/liggghts_deck.cpp
-  info_commands.cpp
-  sweep_grid.cpp
-  sweep_aggregate.cpp
-  sweep_runner.cpp
-  sweep_command.cpp
-  report_snapshot.cpp
-  report_figures.cpp
-  report_html.cpp
-  report_command.cpp)
+  export/liggghts_deck.cpp)
 target_include_directories(sievelab_app_lib PUBLIC ${PROJECT_SOURCE_DIR} ${SIEVELAB_TOMLPP_INCLUDE_DIR})
 target_link_libraries(sievelab_app_lib PUBLIC sievelab_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sievelab_app_lib

@@ -2,13 +2,13 @@
 // info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
 #include <CLI/CLI.hpp>
 
-#include "app/bed_cache.hpp"
-#include "app/converge_command.hpp"
+#include "app/cache/bed_cache.hpp"
+#include "app/commands/converge_command.hpp"
 #include "app/export/liggghts_deck.hpp"
-#include "app/info_commands.hpp"
-#include "app/report_command.hpp"
-#include "app/run_command.hpp"
-#include "app/sweep_command.hpp"
+#include "app/commands/info_commands.hpp"
+#include "app/report/report_command.hpp"
+#include "app/commands/run_command.hpp"
+#include "app/sweep/sweep_command.hpp"
 
 namespace {
 
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   add_scene_arguments(*check_cmd, check_scene, check_sets);
   check_cmd->add_flag("--print", check_print, "print the resolved scene (every key) as TOML");
 
-  ConvergeOptions converge;  // app/converge_command.hpp
+  ConvergeOptions converge;  // app/commands/converge_command.hpp
   CLI::App* converge_cmd = app.add_subcommand("converge", "run a scene on a ladder of time steps: error against "
                                                           "wall time (converge.csv, converge.png) in --out");
   add_scene_arguments(*converge_cmd, converge.scene, converge.sets);
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   converge_cmd->add_flag("-q,--quiet", converge.quiet, "no progress output");
   converge_cmd->add_flag("--cpu-time", converge.plot_cpu_time, "plot CPU rather than wall time (a shared machine)");
 
-  SweepOptions sweep;  // app/sweep_command.hpp
+  SweepOptions sweep;  // app/sweep/sweep_command.hpp
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "run a grid of --vary values x --seeds as child runs into "
                                                     "--out DIR/<point>/seed-<n>, then DIR/aggregate.csv");
   sweep_cmd->add_option("scene", sweep.scene, "a scene file (TOML) or a preset name");
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--force", sweep.force, "run every point again, also into a folder that is not a sweep's");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress output");
 
-  ReportOptions report;  // app/report_command.hpp
+  ReportOptions report;  // app/report/report_command.hpp
   CLI::App* report_cmd = app.add_subcommand("report", "an HTML report (index.html + PNGs) of a sweep folder, a "
                                                       "figure (fig6: its presets) or a preset");
   report_cmd->add_option("source", report.source, "a sweep folder, a figure (fig6, fig7, ...) or a preset/scene")

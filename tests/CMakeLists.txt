@@ -13,7 +13,7 @@ function(sievelab_add_test_dir name dir)
   target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # runs of the executable a test starts keep their settled beds in the build tree, not in the
-  # user's cache (app/bed_cache.hpp)
+  # user's cache (app/cache/bed_cache.hpp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
                        ENVIRONMENT "SIEVELAB_BED_CACHE=${PROJECT_BINARY_DIR}/test-bed-cache")
 endfunction()

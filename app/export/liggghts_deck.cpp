@@ -14,9 +14,9 @@
 #include <stdexcept>
 
 #include "app/export/stl_mesh.hpp"
-#include "app/presets.hpp"
-#include "app/run_command.hpp"
-#include "app/scene_file.hpp"
+#include "app/scene/presets.hpp"
+#include "app/commands/run_command.hpp"
+#include "app/scene/scene_file.hpp"
 #include "core/mesh/mesh.hpp"
 #include "core/sim/simulation.hpp"
 

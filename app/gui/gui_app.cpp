@@ -12,11 +12,11 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/bed_cache.hpp"
+#include "app/cache/bed_cache.hpp"
 #include "app/gui/panels.hpp"
 #include "app/gui/view_framebuffer.hpp"
-#include "app/presets.hpp"
-#include "app/scene_file.hpp"
+#include "app/scene/presets.hpp"
+#include "app/scene/scene_file.hpp"
 #include "render/embedded_font.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"

@@ -20,7 +20,7 @@ struct GuiOptions {
   // waits a scheduler slice at every barrier (measured: 60x slower than one thread).
   int threads = 1;
   bool paused = false;
-  bool no_bed_cache = false;         // settle every bed (app/bed_cache.hpp)
+  bool no_bed_cache = false;         // settle every bed (app/cache/bed_cache.hpp)
   double speed_limit = 0;            // largest real-time factor; 0: none
   std::string view = "oblique";
   std::string colour = "size";

@@ -7,7 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/scene_file.hpp"
+#include "app/scene/scene_file.hpp"
 #include "render/plot_presets.hpp"
 
 namespace sievelab {

@@ -12,7 +12,7 @@
 #include "app/gui/run_history.hpp"
 #include "app/gui/sim_thread.hpp"
 #include "app/gui/window_layout.hpp"
-#include "app/presets.hpp"
+#include "app/scene/presets.hpp"
 #include "render/camera.hpp"
 #include "render/colour_map.hpp"
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <optional>
 
-#include "app/bed_cache.hpp"
-#include "app/scene_consistency.hpp"
-#include "app/scene_keys.hpp"
+#include "app/cache/bed_cache.hpp"
+#include "app/scene/scene_consistency.hpp"
+#include "app/scene/scene_keys.hpp"
 
 namespace sievelab {
 namespace {

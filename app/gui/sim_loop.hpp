@@ -65,7 +65,7 @@ struct LoopControl {
 struct LoopOptions {
   SimulationOptions simulation;
   double publish_interval_s = 1.0 / 60;  // at most this often while running (a copy costs ~0.1 ms)
-  std::string bed_cache_dir;             // app/bed_cache.hpp (empty: every bed settles)
+  std::string bed_cache_dir;             // app/cache/bed_cache.hpp (empty: every bed settles)
 };
 
 class SimulationLoop {

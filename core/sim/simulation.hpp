@@ -84,7 +84,7 @@ class Simulation {
   bool settled() const;
   // A settled bed at t = 0 (settled, no step since) starts over with another vibration:
   // exactly what settle() would have ended with for it, since settling never moves the mesh.
-  // For a bed loaded from the settled-bed cache (app/bed_cache.hpp) that was saved with other
+  // For a bed loaded from the settled-bed cache (app/cache/bed_cache.hpp) that was saved with other
   // vibration settings. Throws std::logic_error for a bed that is not settled or has stepped.
   void restart_vibration(double frequency_hz, double amplitude_m);
 

@@ -26,6 +26,22 @@ struct ApertureState {
   bool blocked = false;
   std::uint32_t particle_id = 0;  // valid when blocked
   double blocked_since_s = 0;     // valid when blocked
+  // Plug history (DESIGN.md "cycle-resolved blocking"): a plug is one particle blocking the
+  // aperture continuously; the dwell of the current plug is t - blocked_since_s.
+  double dwell_s = 0;                 // of the current plug; 0 when open
+  double longest_dwell_s = 0;         // of any plug so far, the current one included
+  std::uint32_t distinct_plugs = 0;   // distinct particles that have plugged it so far
+};
+
+// Blocking over one vibration period T = 1/F (DESIGN.md "cycle-resolved blocking"): B(t) swings
+// within a period at Gamma > 1, so its trend is read per period.
+struct CycleSample {
+  int cycle = 0;                    // 0, 1, ... from t = 0 (a change of F starts a new one)
+  double t_start_s = 0, t_end_s = 0;
+  double frequency_hz = 0;          // of this period
+  double blocked_mean = 0;          // time mean of B over the period
+  double blocked_max = 0;           // largest B in the period
+  double blocked_persistent = 0;    // apertures blocked through the whole period / countable
 };
 
 enum class SizeClass : std::uint8_t { small = 0, large = 1 };
@@ -46,6 +62,7 @@ struct Snapshot {
   // diagnostics: the newest sample and the curve so far
   Sample latest;
   std::vector<Sample> curve;
+  std::vector<CycleSample> cycles;   // completed vibration periods, oldest first
 };
 
 }  // namespace sievelab

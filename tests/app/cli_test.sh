@@ -7,7 +7,7 @@ case_name=$1 bin=$2 scenes=$3 work=$4 render=$5 build=${6:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 export SIEVELAB_SCENES_DIR=$scenes  # so the test scenes are presets by name too
-export SIEVELAB_BED_CACHE=$work/bed-cache  # each case its own settled-bed cache (app/bed_cache.hpp)
+export SIEVELAB_BED_CACHE=$work/bed-cache  # each case its own settled-bed cache (app/cache/bed_cache.hpp)
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # expect STATUS CMD...: runs CMD, keeps its stdout/stderr in out.txt/err.txt

@@ -1,4 +1,4 @@
-// `sievelab converge`: the numbers of app/converge_study.hpp on inputs with known answers, and
+// `sievelab converge`: the numbers of app/commands/converge_study.hpp on inputs with known answers, and
 // the command end to end on the impact preset.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/converge_command.hpp"
-#include "app/converge_study.hpp"
+#include "app/commands/converge_command.hpp"
+#include "app/commands/converge_study.hpp"
 
 namespace sievelab {
 namespace {

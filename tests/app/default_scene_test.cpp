@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/presets.hpp"
-#include "app/scene_file.hpp"
-#include "app/scene_keys.hpp"
+#include "app/scene/presets.hpp"
+#include "app/scene/scene_file.hpp"
+#include "app/scene/scene_keys.hpp"
 
 namespace sievelab {
 namespace {

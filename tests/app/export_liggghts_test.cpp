@@ -11,7 +11,7 @@
 
 #include "app/export/liggghts_deck.hpp"
 #include "app/export/stl_mesh.hpp"
-#include "app/scene_file.hpp"
+#include "app/scene/scene_file.hpp"
 #include "core/mesh/mesh.hpp"
 #include "temp_dir.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scene_keys.hpp"
+#include "app/scene/scene_keys.hpp"
 
 namespace sievelab {
 namespace {

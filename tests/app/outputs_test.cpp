@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/csv_outputs.hpp"
-#include "app/progress.hpp"
-#include "app/summary_json.hpp"
+#include "app/outputs/csv_outputs.hpp"
+#include "app/outputs/progress.hpp"
+#include "app/outputs/summary_json.hpp"
 #include "tests/app/temp_dir.hpp"
 
 namespace sievelab {

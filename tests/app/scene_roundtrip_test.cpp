@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scene_file.hpp"
-#include "app/scene_keys.hpp"
+#include "app/scene/scene_file.hpp"
+#include "app/scene/scene_keys.hpp"
 #include "tests/app/temp_dir.hpp"
 
 namespace sievelab {

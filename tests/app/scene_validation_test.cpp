@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/info_commands.hpp"
-#include "app/run_command.hpp"
-#include "app/scene_file.hpp"
+#include "app/commands/info_commands.hpp"
+#include "app/commands/run_command.hpp"
+#include "app/scene/scene_file.hpp"
 #include "tests/app/temp_dir.hpp"
 
 namespace sievelab {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <fstream>
 
-#include "app/frame_hook.hpp"
-#include "app/report_html.hpp"
-#include "app/sweep_aggregate.hpp"
-#include "app/sweep_grid.hpp"
+#include "app/outputs/frame_hook.hpp"
+#include "app/report/report_html.hpp"
+#include "app/sweep/sweep_aggregate.hpp"
+#include "app/sweep/sweep_grid.hpp"
 #include "tests/app/temp_dir.hpp"
 
 namespace sievelab {

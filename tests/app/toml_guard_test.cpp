@@ -2,8 +2,8 @@
 // behaviour reach it no more, and come back unchanged in what the loader returns.
 #include <gtest/gtest.h>
 
-#include "app/scene_file.hpp"
-#include "app/toml_guard.hpp"
+#include "app/scene/scene_file.hpp"
+#include "app/scene/toml_guard.hpp"
 
 namespace sievelab {
 namespace {

@@ -1,7 +1,7 @@
-// --vtk (app/vtk_writer.hpp): the dumps read back as XML hold one point per live particle with
+// --vtk (app/outputs/vtk_writer.hpp): the dumps read back as XML hold one point per live particle with
 // the radii and ids of particles.csv and of the Simulation; the sieve moves with the mesh; the
 // .pvd collection lists both parts at every dump; a resumed series keeps only earlier dumps.
-#include "app/vtk_writer.hpp"
+#include "app/outputs/vtk_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@
 #include <libxml/tree.h>
 #endif
 
-#include "app/run_command.hpp"
-#include "app/scene_file.hpp"
+#include "app/commands/run_command.hpp"
+#include "app/scene/scene_file.hpp"
 #include "tests/app/temp_dir.hpp"
 
 namespace sievelab {

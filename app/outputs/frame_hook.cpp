@@ -1,0 +1,99 @@
+#include "app/outputs/frame_hook.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#if defined(SIEVELAB_HAVE_RENDER)
+#include "core/sim/simulation.hpp"
+#include "render/frame_writer.hpp"
+#include "render/plot_presets.hpp"
+#include "render/plot_renderer.hpp"
+#endif
+
+namespace sievelab {
+
+namespace {
+
+void parse_size_flag(const std::string& text, int& width, int& height) {
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 || height <= 0 ||
+      width > 16384 || height > 16384)
+    throw UsageError("--size " + text + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720 (each 1 to 16384)");
+}
+
+#if defined(SIEVELAB_HAVE_RENDER)
+class RenderedFrames : public FrameSink {
+ public:
+  explicit RenderedFrames(std::unique_ptr<FrameWriter> writer) : writer_(std::move(writer)) {}
+  void after_step(const Simulation& sim) override {
+    if (!writer_->due(sim.time_s())) return;
+    std::string error;
+    if (!writer_->write(sim.snapshot(), &error)) throw std::runtime_error("frames: " + error);
+  }
+  void finish() override {
+    std::string error;
+    if (!writer_->finish(&error)) throw std::runtime_error("video: " + error);
+  }
+  int frames_written() const override { return writer_->frames_written(); }
+ private:
+  std::unique_ptr<FrameWriter> writer_;
+};
+#endif
+
+}  // namespace
+
+void check_frame_options(const FrameOptions& options) {
+  if (!options.requested()) return;
+  int width = 0, height = 0;
+  parse_size_flag(options.size, width, height);
+  if (options.frame_every_s < 0) throw UsageError("--frame-every must be >= 0 s (0: output.every_s)");
+  if (options.view != "oblique" && options.view != "top" && options.view != "side")
+    throw UsageError("--view " + options.view + ": expected oblique, top or side");
+#if !defined(SIEVELAB_HAVE_RENDER)
+  throw UsageError(
+      "--frames / --video need the off-screen renderer, which this build of sievelab does not have "
+      "(build with -DSIEVELAB_BUILD_RENDER=ON and OSMesa or EGL installed)");
+#endif
+}
+
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
+                                           const std::string& out_dir) {
+  check_frame_options(options);
+  if (!options.requested()) return nullptr;
+#if defined(SIEVELAB_HAVE_RENDER)
+  FrameSettings settings;
+  settings.directory =
+      options.frames_dir.empty() ? (std::filesystem::path(out_dir) / "frames").string() : options.frames_dir;
+  // Frames on the same grid as timeseries.csv unless asked otherwise.
+  settings.every_s = options.frame_every_s > 0 ? options.frame_every_s : default_every_s;
+  parse_size_flag(options.size, settings.width_px, settings.height_px);
+  parse_view_preset(options.view, settings.view);
+  settings.video_path = options.video_file;
+  std::string error;
+  auto writer = FrameWriter::open(settings, &error);
+  if (!writer) throw UsageError("--frames: " + error);
+  return std::make_unique<RenderedFrames>(std::move(writer));
+#else
+  (void)default_every_s;
+  (void)out_dir;
+  return nullptr;  // not reached: check_frame_options refused
+#endif
+}
+
+bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error) {
+#if defined(SIEVELAB_HAVE_RENDER)
+  const std::vector<RunCurve> runs{RunCurve{legend, sim.snapshot().curve, false}};
+  const std::filesystem::path d(dir);
+  return write_plot_png(residue_time_plot(runs), 900, 560, (d / "residue.png").string(), error) &&
+         write_plot_png(blocking_time_plot(runs), 900, 560, (d / "blocking.png").string(), error) &&
+         write_plot_png(relative_velocity_plot(runs), 900, 560, (d / "rel_velocity.png").string(), error);
+#else
+  (void)sim;
+  (void)dir;
+  (void)legend;
+  if (error) *error = "this build has no renderer";
+  return false;
+#endif
+}
+
+}  // namespace sievelab

@@ -1,0 +1,103 @@
+#include "app/outputs/summary_json.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sim/energy.hpp"
+#include "core/util/cpu_clones.hpp"
+
+namespace sievelab {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json sample_json(const Sample& s) {
+  return {{"t_s", s.t_s},
+          {"residue", s.residue},
+          {"blocked_fraction", s.blocked_fraction},
+          {"rel_velocity_mps", s.rel_velocity_mps},
+          {"small_bottom_fraction", s.small_bottom_fraction},
+          {"particles_left", s.particles_left},
+          {"blocked_apertures", s.blocked_apertures}};
+}
+
+ordered_json time_step_json(const TimeStepReport& t) {
+  return {{"rayleigh_s", t.rayleigh_s},
+          {"hertz_contact_s", t.hertz_contact_s},
+          {"dashpot_s", t.dashpot_s},  // inf (no damping) is written as null
+          {"impact_speed_mps", t.impact_speed_mps},
+          {"critical_s", t.critical_s},
+          {"dt_s", t.dt_s},
+          {"dt_auto", t.dt_auto}};
+}
+
+ordered_json energy_json(const EnergyLedger& e) {
+  const EnergyBalance b = energy_balance(e);  // core/sim/energy.hpp: what was put through, the threshold
+  return {{"kinetic_j", e.kinetic_j},     {"potential_j", e.potential_j}, {"elastic_j", e.elastic_j},
+          {"work_in_j", e.work_in_j},     {"dissipated_j", e.dissipated_j}, {"initial_j", e.initial_j},
+          {"residual_j", e.residual_j()}, {"reference_j", b.reference_j},  {"residual_relative", b.relative},
+          {"warning_threshold", kEnergyWarningFraction}};
+}
+
+template <class T>
+ordered_json or_null(const std::optional<T>& value) {
+  return value ? ordered_json(*value) : ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::string summary_json_text(const RunSummary& s) {
+  ordered_json j;
+  j["sievelab_version"] = SIEVELAB_VERSION;
+  j["scene"] = s.scene_name;
+  j["scene_file"] = s.scene_source;
+  j["overrides"] = s.overrides;
+  j["threads"] = s.threads;
+  j["cpu_path"] = cpu_clone_in_use();  // which build of the hot loops ran (core/util/cpu_clones.hpp)
+  j["duration_s"] = s.duration_s;
+  j["every_s"] = s.every_s;
+  j["dt_s"] = s.time_step ? ordered_json(s.time_step->dt_s) : ordered_json(nullptr);
+  j["critical_time_step"] = s.time_step ? time_step_json(*s.time_step) : ordered_json(nullptr);
+  j["wall_time_s"] = s.wall_time_s;
+  j["settle_wall_time_s"] = s.settle_wall_time_s;
+  j["bed_from_cache"] = s.bed_from_cache;
+  j["step_wall_time_s"] = s.step_wall_time_s;
+  j["steps"] = s.steps;
+  j["steps_per_second"] = s.steps_per_second();
+  j["sim_time_s"] = s.sim_time_s;
+  j["real_time_factor"] = s.real_time_factor();
+  j["samples"] = s.samples;
+  j["frames_written"] = or_null(s.frames_written);
+  j["vtk_dumps"] = or_null(s.vtk_dumps);
+  j["state_hash"] = s.state_hash.empty() ? ordered_json(nullptr) : ordered_json(s.state_hash);
+  j["total_steps"] = s.total_steps;
+  j["resumed_from_t_s"] = or_null(s.resumed_from_t_s);
+  j["state_file"] = s.state_saved ? ordered_json("state.bin") : ordered_json(nullptr);
+  j["final_residue"] = s.final_sample ? ordered_json(s.final_sample->residue) : ordered_json(nullptr);
+  j["final_sample"] = s.final_sample ? sample_json(*s.final_sample) : ordered_json(nullptr);
+  j["energy"] = s.energy ? energy_json(*s.energy) : ordered_json(nullptr);
+  j["energy_warning"] = s.energy ? ordered_json(energy_balance(*s.energy).warning) : ordered_json(nullptr);
+  j["warnings"] = s.warnings;
+  j["partial"] = s.partial;
+  j["stopped"] = s.stopped.empty() ? ordered_json(nullptr) : ordered_json(s.stopped);
+  j["stopped_step"] = or_null(s.stopped_step);
+  j["stopped_particle"] = or_null(s.stopped_particle);
+  // NaN and infinity (a blown-up ledger) are written as null: JSON has no such numbers.
+  return j.dump(2) + "\n";
+}
+
+void write_summary(const std::filesystem::path& path, const RunSummary& summary) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << summary_json_text(summary);
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace sievelab
