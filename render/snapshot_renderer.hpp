@@ -12,6 +12,7 @@
 // A window draws straight into its own framebuffer with draw(). Make and destroy the renderer
 // with its context current (it owns GL objects of that context).
 #pragma once
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,15 @@ struct RenderOptions {
   bool blocked_overlay_in_top_view = true;
   int samples = 4;                     // multisampling of render() (0: none)
   Palette palette;
+  // Which spheres are drawn (a window's filters; all of them by default): none (the top view
+  // as a bare blocking map), one size class, or those on the near side of a vertical cut
+  // plane y <= cut_y_max_m through the bed.
+  bool show_particles = true;
+  bool show_small = true, show_large = true;
+  float cut_y_max_m = std::numeric_limits<float>::infinity();
+  // Spheres that plug an aperture (ApertureState::particle_id of a blocked one) drawn in the
+  // blocked-aperture colour, whatever colour_by says.
+  bool highlight_plugging = false;
 };
 
 class SnapshotRenderer {

@@ -6,10 +6,12 @@
 add_library(sievelab_gui_sim STATIC sim_loop.cpp sim_thread.cpp)
 target_link_libraries(sievelab_gui_sim PUBLIC sievelab_app_lib Threads::Threads)
 
-# The window's layout, its mouse camera (over the renderer's camera presets) and its run
-# history (the curves of the plots): no GLFW, no ImGui, so that tests/gui can check them.
+# The window's layout, its mouse camera (over the renderer's camera presets), its run history
+# (the curves of the plots), the replay ring, numbered files and the recent-files list: no
+# GLFW, no ImGui, so that tests/gui can check them.
 if(TARGET sievelab_render)
-  add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp run_history.cpp)
+  add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp run_history.cpp snapshot_ring.cpp
+                                        numbered_file.cpp recent_files.cpp gui_keys.cpp)
   target_link_libraries(sievelab_gui_view PUBLIC sievelab_gui_sim sievelab_render)
 endif()
 
@@ -41,8 +43,13 @@ add_executable(sievelab-gui
   main.cpp
   gui_options.cpp
   gui_app.cpp
+  gui_input.cpp
+  gui_script.cpp
+  overlays.cpp
   panels.cpp
   plot_draw.cpp
+  plot_panels.cpp
+  window_recorder.cpp
   view_framebuffer.cpp
   ${backend_sources})
 target_include_directories(sievelab-gui SYSTEM PRIVATE ${SIEVELAB_IMGUI_INCLUDE_DIR} ${SIEVELAB_IMGUI_INCLUDE_DIR}/backends

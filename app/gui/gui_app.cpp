@@ -1,6 +1,7 @@
 #include "app/gui/gui_app.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -13,14 +14,13 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/cache/bed_cache.hpp"
-#include "app/gui/panels.hpp"
-#include "app/gui/view_framebuffer.hpp"
+#include "app/gui/gui_session.hpp"
+#include "app/gui/numbered_file.hpp"
 #include "app/scene/presets.hpp"
 #include "app/scene/scene_file.hpp"
 #include "render/embedded_font.hpp"
 #include "render/gl_context.hpp"
-#include "render/image.hpp"
-#include "render/snapshot_renderer.hpp"
+#include "render/gl_api.hpp"
 
 namespace sievelab {
 namespace {
@@ -74,27 +74,9 @@ void set_style() {
   style.WindowBorderSize = 1;
 }
 
-// The whole window as it is on screen now (the back buffer, before the swap).
-bool write_window_png(int width, int height, const std::string& path, std::string* error) {
-  std::vector<std::uint8_t> raw(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  gl::ReadBuffer(GL_BACK);
-  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl::ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-  RgbaImage image;
-  image.width = width;
-  image.height = height;
-  image.pixels.resize(raw.size());
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y)  // GL rows go up from the bottom
-    std::copy_n(raw.data() + static_cast<std::size_t>(height - 1 - y) * row, row, image.pixels.data() + static_cast<std::size_t>(y) * row);
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
-  return write_png(image, path, error);
-}
-
 // The 3D view's window: no background (the bed is copied in underneath), the mouse camera,
 // and a line of text over the picture.
-void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimFrame& frame) {
+void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimFrame& frame, const Snapshot& s) {
   const PixelRect& r = layout.view3d;
   ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.width(), r.height()), ImGuiCond_Always);
@@ -120,7 +102,6 @@ void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimF
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) view.orbit.zoom_by(io.MouseWheel);
 
   const SimStatus& st = frame.status;
-  const Snapshot& s = frame.snapshot;
   int countable = static_cast<int>(s.apertures.size()), blocked = 0;
   for (const ApertureState& a : s.apertures) blocked += a.blocked;
   char line[200];
@@ -140,6 +121,11 @@ RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot,
   o.colour_by = view.colour_by;
   o.show_column = view.show_column;
   o.samples = view.samples;
+  o.show_particles = view.show_particles;
+  o.show_small = view.show_small;
+  o.show_large = view.show_large;
+  if (view.cut) o.cut_y_max_m = view.cut_y_mm * 1e-3f;
+  o.highlight_plugging = view.highlight_plugging;
   switch (view.mode) {
     case ViewMode::orbit:
       o.view = ViewPreset::oblique;
@@ -149,15 +135,6 @@ RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot,
     case ViewMode::side: o.view = ViewPreset::side; break;
   }
   return o;
-}
-
-// Scripted mode: the run is where it was asked to be (or can go no further).
-bool scripted_run_done(const SimFrame& frame, double run_for_s) {
-  if (frame.sequence == 0) return false;
-  const RunPhase phase = frame.status.phase;
-  if (phase == RunPhase::stopped || phase == RunPhase::failed) return true;
-  if (run_for_s <= 0) return phase == RunPhase::running || phase == RunPhase::paused;
-  return phase == RunPhase::paused && frame.snapshot.t_s + 0.5 * frame.status.time_step.dt_s >= run_for_s;
 }
 
 void print_summary(const SimFrame& frame, double ui_fps) {
@@ -172,6 +149,193 @@ void print_summary(const SimFrame& frame, double ui_fps) {
   std::fflush(stdout);
 }
 
+
+
+// A smoothed wall time, as the simulation's (sim_loop.cpp).
+void smooth(double& mean_s, double sample_s) { mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) / 50; }
+
+GLFWwindow* open_window(const GuiOptions& o) {
+  // Mesa's software renderer takes every core by default; the simulation needs one of them.
+  // (An environment that sets LP_NUM_THREADS keeps its own value.)
+  setenv("LP_NUM_THREADS", "1", 0);
+  glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "sievelab-gui: GLFW %d: %s\n", code, text); });
+  if (!glfwInit()) {
+    std::fprintf(stderr, "sievelab-gui: no window system (no DISPLAY? headless: xvfb-run -a sievelab-gui ...)\n");
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(o.width_px, o.height_px, "sievelab", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "sievelab-gui: could not open a %dx%d window with OpenGL 3.3 core\n", o.width_px, o.height_px);
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(0);  // paced by the frame cap, not by the display
+  return window;
+}
+
+void start_imgui(GuiSession& g) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  set_style();
+  load_fonts(g.fonts);
+  install_input_callbacks(g);  // first: ImGui's callbacks chain to these
+  ImGui_ImplGlfw_InitForOpenGL(g.window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void stop_imgui() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+// The newest frame of the run, into the plots' history and the replay ring.
+void take_new_frame(GuiSession& g) {
+  if (!g.sim.acquire()) return;
+  const SimFrame& frame = g.sim.latest();
+  g.history.update(frame);
+  sync_panel_state(g.panels, frame);
+  if (frame.status.phase == RunPhase::running || frame.status.phase == RunPhase::paused)
+    g.ring.record(frame.snapshot, frame.status.run_id);
+  if (g.ring.empty()) g.ui.replaying = false;
+  g.ui.replay_index = std::min(g.ui.replay_index, g.ring.empty() ? 0 : g.ring.size() - 1);
+}
+
+const Snapshot& shown_snapshot(const GuiSession& g) {
+  return g.ui.replaying && !g.ring.empty() ? g.ring.at(g.ui.replay_index) : g.sim.latest().snapshot;
+}
+
+void build_ui(GuiSession& g, const WindowLayout& layout) {
+  const SimFrame& frame = g.sim.latest();
+  const Snapshot& shown = shown_snapshot(g);
+  const std::uint64_t shown_key = g.ui.replaying ? ~static_cast<std::uint64_t>(g.ui.replay_index) : frame.sequence;
+  if (shown_key != g.contacts_of) {
+    g.contacts = count_contacts(shown);
+    g.contacts_of = shown_key;
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  PanelContext c{g.sim, frame, g.history, g.view, g.ui, g.ring, g.recent, g.fonts, layout, g.ui_fps};
+  if (g.ui.visible.controls) draw_controls_panel(g.panels, c);
+  draw_toolbar(g.panels, c);
+  draw_plot_panels(c);
+  draw_view_window(layout, g.view, frame, shown);
+  draw_replay_bar(c);
+  draw_colour_key(c, shown);
+  draw_info_overlay(c, ShownSnapshot{shown, g.contacts, g.ui.replaying}, g.times);
+  draw_help_overlay(g.ui, layout);
+  ImGui::Render();
+}
+
+// The bed, drawn again only for a new snapshot, a new camera or a new size.
+void draw_bed(GuiSession& g, const WindowLayout& layout) {
+  const SimFrame& frame = g.sim.latest();
+  const int w = static_cast<int>(layout.view3d.width()), h = static_cast<int>(layout.view3d.height());
+  const std::size_t replay = g.ui.replaying && !g.ring.empty() ? g.ui.replay_index + 1 : 0;
+  if (!g.renderer || frame.sequence == 0 || w <= 0 || h <= 0) return;
+  if (frame.sequence == g.drawn_sequence && replay == g.drawn_replay && g.view == g.drawn_view && w == g.drawn_w &&
+      h == g.drawn_h)
+    return;
+  std::string error;
+  if (!g.view_fb->ensure(w, h, g.view.samples, &error)) return;
+  const auto start = Clock::now();
+  const Snapshot& shown = shown_snapshot(g);
+  g.view_fb->bind_for_drawing();
+  g.renderer->draw(shown, render_options(g.view, shown, w, h), w, h);
+  g.view_fb->resolve();
+  gl::Finish();  // so that the time below is the drawing's, not only its queueing
+  smooth(g.times.draw_bed_s, seconds_since(start));
+  g.drawn_sequence = frame.sequence;
+  g.drawn_replay = replay;
+  g.drawn_view = g.view;
+  g.drawn_w = w;
+  g.drawn_h = h;
+}
+
+void present(const GuiSession& g, const WindowLayout& layout, int fb_w, int fb_h) {
+  gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl::Viewport(0, 0, fb_w, fb_h);
+  gl::Disable(GL_SCISSOR_TEST);
+  gl::ClearColor(kPanelBackgroundRgb[0] / 255.0f, kPanelBackgroundRgb[1] / 255.0f, kPanelBackgroundRgb[2] / 255.0f, 1);
+  gl::Clear(GL_COLOR_BUFFER_BIT);
+  if (g.drawn_sequence > 0 && layout.view3d.width() > 0)
+    g.view_fb->present(static_cast<int>(layout.view3d.x0), static_cast<int>(layout.view3d.y0), fb_h);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void note(GuiSession& g, std::string text, bool error) {
+  (error ? std::fprintf(stderr, "sievelab-gui: %s\n", text.c_str()) : std::printf("sievelab-gui: %s\n", text.c_str()));
+  std::fflush(stdout);
+  g.panels.message = std::move(text);
+  g.panels.message_is_error = error;
+}
+
+// Ctrl+S and the recording: the window as drawn this frame.
+void write_pictures(GuiSession& g, int fb_w, int fb_h) {
+  std::string error;
+  if (g.ui.screenshot_requested) {
+    g.ui.screenshot_requested = false;
+    const std::string path = next_numbered_path(g.options.output_dir, "sievelab-gui", ".png").string();
+    if (write_window_png(fb_w, fb_h, path, &error)) note(g, "wrote " + path, false);
+    else note(g, "screenshot: " + error, true);
+  }
+  if (g.ui.record_toggle_requested) {
+    g.ui.record_toggle_requested = false;
+    if (g.recorder.recording()) {
+      const long frames = g.recorder.stop();
+      note(g, "recorded " + std::to_string(frames) + " frames to " + g.recorder.target(), false);
+    } else if (!g.recorder.start(g.options.output_dir, fb_w, fb_h, &error).empty()) {
+      note(g, "recording to " + g.recorder.target(), false);
+    } else {
+      note(g, "recording: " + error, true);
+    }
+  }
+  if (g.recorder.recording() && !g.recorder.add_frame(fb_w, fb_h, &error)) note(g, "recording: " + error, true);
+  g.ui.recording = g.recorder.recording();
+  g.ui.recording_target = g.recorder.target();
+}
+
+// Frame cap: the physics shares the cores with llvmpipe.
+void pace(GuiSession& g, Clock::time_point frame_start) {
+  const double frame_s = 1.0 / g.options.fps, spent_s = seconds_since(frame_start);
+  if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
+  const double since_last = seconds_since(g.last_frame);
+  g.last_frame = Clock::now();
+  if (since_last > 0) g.ui_fps = g.ui_fps == 0 ? 1 / since_last : 0.9 * g.ui_fps + 0.1 / since_last;
+}
+
+// One frame of the window; false when it is minimised (nothing drawn).
+bool run_frame(GuiSession& g) {
+  const auto frame_start = Clock::now();
+  glfwPollEvents();
+  take_new_frame(g);
+  handle_pending_input(g);
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(g.window, &fb_w, &fb_h);
+  if (fb_w <= 0 || fb_h <= 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    return false;
+  }
+  const WindowLayout layout = compute_window_layout(fb_w, fb_h, g.ui.visible);
+  build_ui(g, layout);
+  draw_bed(g, layout);
+  present(g, layout, fb_w, fb_h);
+  write_pictures(g, fb_w, fb_h);
+  scripted_frame(g, fb_w, fb_h);
+  smooth(g.times.frame_s, seconds_since(frame_start));
+  glfwSwapBuffers(g.window);
+  pace(g, frame_start);
+  return true;
+}
+
+
 }  // namespace
 
 int run_gui(const GuiOptions& o) {
@@ -182,33 +346,9 @@ int run_gui(const GuiOptions& o) {
     std::fprintf(stderr, "sievelab-gui: %s\n", e.what());
     return 2;
   }
-  ViewSettings view;
-  ViewPreset preset = ViewPreset::oblique;
-  parse_view_preset(o.view, preset);
-  parse_colour_by(o.colour, view.colour_by);
-  view.mode = preset == ViewPreset::top ? ViewMode::top : preset == ViewPreset::side ? ViewMode::side : ViewMode::orbit;
-  view.samples = o.samples;
-
-  // Mesa's software renderer takes every core by default; the simulation needs one of them.
-  // (An environment that sets LP_NUM_THREADS keeps its own value.)
-  setenv("LP_NUM_THREADS", "1", 0);
-  glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "sievelab-gui: GLFW %d: %s\n", code, text); });
-  if (!glfwInit()) {
-    std::fprintf(stderr, "sievelab-gui: no window system (no DISPLAY? headless: xvfb-run -a sievelab-gui ...)\n");
-    return 1;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(o.width_px, o.height_px, "sievelab", nullptr, nullptr);
-  if (!window) {
-    std::fprintf(stderr, "sievelab-gui: could not open a %dx%d window with OpenGL 3.3 core\n", o.width_px, o.height_px);
-    glfwTerminate();
-    return 1;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(0);  // paced by the frame cap below, not by the display
+  std::signal(SIGPIPE, SIG_IGN);  // a recording's ffmpeg that exits is an error to report, not a kill
+  GLFWwindow* window = open_window(o);
+  if (!window) return 1;
   GlfwContext context(window);
   std::string error;
   if (!activate_gl_context(context, &error)) {
@@ -218,148 +358,47 @@ int run_gui(const GuiOptions& o) {
     return 1;
   }
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
-  set_style();
-  PlotFonts fonts;
-  load_fonts(fonts);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-
-  auto renderer = SnapshotRenderer::create(&error);
-  auto view_fb = std::make_unique<ViewFramebuffer>();
-  int status = 0;
-  if (!renderer) {
-    std::fprintf(stderr, "sievelab-gui: renderer: %s\n", error.c_str());
-    status = 1;
-    glfwSetWindowShouldClose(window, GLFW_TRUE);
-  }
-
   LoopOptions loop_options;
   loop_options.simulation.threads = o.threads;
   if (!o.no_bed_cache) loop_options.bed_cache_dir = default_bed_cache_dir().string();
-  SimulationThread sim(loaded.scene, loop_options, o.paused);
-  if (o.speed_limit > 0) sim.push(SetSpeedLimit{o.speed_limit});
-  if (o.run_for_s > 0) sim.push(RunTo{o.run_for_s});
-  sim.start();
-
-  const bool scripted = o.run_for_s > 0 || !o.screenshot.empty() || o.quit;
-  PanelState panels;
-  RunHistory history;
-  ViewSettings drawn_view;
-  std::uint64_t drawn_sequence = 0;
-  int drawn_w = 0, drawn_h = 0, frames_since_done = -1;
-  bool shot_taken = false;
-  double ui_fps = 0;
-  const auto start = Clock::now();
-  auto last_frame = start;
-
-  while (!glfwWindowShouldClose(window)) {
-    const auto frame_start = Clock::now();
-    glfwPollEvents();
-    if (sim.acquire()) {
-      history.update(sim.latest());
-      sync_panel_state(panels, sim.latest());
-    }
-    const SimFrame& frame = sim.latest();
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(window, &fb_w, &fb_h);
-    if (fb_w <= 0 || fb_h <= 0) {  // minimised
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      continue;
-    }
-    const WindowLayout layout = compute_window_layout(fb_w, fb_h);
-
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    PanelContext panel_context{sim, frame, history, view, fonts, layout, ui_fps};
-    draw_controls_panel(panels, panel_context);
-    draw_toolbar(panels, panel_context);
-    draw_plot_panels(panel_context);
-    draw_view_window(layout, view, frame);
-    ImGui::Render();
-
-    // The bed, drawn again only for a new snapshot, a new camera or a new size.
-    const int view_w = static_cast<int>(layout.view3d.width()), view_h = static_cast<int>(layout.view3d.height());
-    if (renderer && frame.sequence > 0 &&
-        (frame.sequence != drawn_sequence || !(view == drawn_view) || view_w != drawn_w || view_h != drawn_h)) {
-      if (view_fb->ensure(view_w, view_h, view.samples, &error)) {
-        view_fb->bind_for_drawing();
-        renderer->draw(frame.snapshot, render_options(view, frame.snapshot, view_w, view_h), view_w, view_h);
-        view_fb->resolve();
-        drawn_sequence = frame.sequence;
-        drawn_view = view;
-        drawn_w = view_w;
-        drawn_h = view_h;
-      }
-    }
-    gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl::Viewport(0, 0, fb_w, fb_h);
-    gl::Disable(GL_SCISSOR_TEST);
-    gl::ClearColor(kPanelBackgroundRgb[0] / 255.0f, kPanelBackgroundRgb[1] / 255.0f, kPanelBackgroundRgb[2] / 255.0f, 1);
-    gl::Clear(GL_COLOR_BUFFER_BIT);
-    if (drawn_sequence > 0)
-      view_fb->present(static_cast<int>(layout.view3d.x0), static_cast<int>(layout.view3d.y0), fb_h);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
-    if (panels.screenshot_requested) {
-      panels.screenshot_requested = false;
-      if (write_window_png(fb_w, fb_h, panels.screenshot_path, &error)) panels.message = "wrote " + panels.screenshot_path;
-      else panels.message = "screenshot: " + error;
-      panels.message_is_error = !error.empty();
-    }
-    if (scripted) {
-      // A few frames after the run is there, so that the panels and the bed show its end.
-      if (frames_since_done < 0 && scripted_run_done(frame, o.run_for_s)) frames_since_done = 0;
-      if (frames_since_done >= 0 && ++frames_since_done >= 4 && drawn_sequence == frame.sequence) {
-        if (!o.screenshot.empty() && !shot_taken) {
-          shot_taken = true;
-          if (write_window_png(fb_w, fb_h, o.screenshot, &error)) std::printf("sievelab-gui: wrote %s (%dx%d)\n", o.screenshot.c_str(), fb_w, fb_h);
-          else {
-            std::fprintf(stderr, "sievelab-gui: screenshot: %s\n", error.c_str());
-            status = 1;
-          }
-        }
-        if (frame.status.phase == RunPhase::stopped && status == 0) status = 3;
-        if (frame.status.phase == RunPhase::failed && status == 0) status = 2;
-        if (o.quit) glfwSetWindowShouldClose(window, GLFW_TRUE);
-      }
-      if (o.timeout_s > 0 && seconds_since(start) > o.timeout_s && !glfwWindowShouldClose(window)) {
-        std::fprintf(stderr, "sievelab-gui: scripted run timed out after %.0f s (phase %s, t = %.4f s)\n", o.timeout_s,
-                     to_string(frame.status.phase), frame.snapshot.t_s);
-        if (!o.screenshot.empty() && !shot_taken) write_window_png(fb_w, fb_h, o.screenshot, &error);
-        status = 1;
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
-      }
-    }
-    glfwSwapBuffers(window);
-
-    // Frame cap: the physics shares the cores with llvmpipe.
-    const double frame_s = 1.0 / o.fps, spent_s = seconds_since(frame_start);
-    if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
-    const double since_last = seconds_since(last_frame);
-    last_frame = Clock::now();
-    if (since_last > 0) ui_fps = ui_fps == 0 ? 1 / since_last : 0.9 * ui_fps + 0.1 / since_last;
+  // Scripted runs wait, paused, for their "run to" (gui_script.cpp), a dropped scene's too.
+  SimulationThread sim(loaded.scene, loop_options, o.paused || o.run_for_s > 0);
+  GuiSession g(o, window, sim);
+  parse_colour_by(o.colour, g.view.colour_by);
+  ViewPreset preset = ViewPreset::oblique;
+  parse_view_preset(o.view, preset);
+  g.view.mode = preset == ViewPreset::top ? ViewMode::top : preset == ViewPreset::side ? ViewMode::side : ViewMode::orbit;
+  g.view.samples = o.samples;
+  start_imgui(g);
+  g.renderer = SnapshotRenderer::create(&error);
+  g.view_fb = std::make_unique<ViewFramebuffer>();
+  if (!g.renderer) {
+    std::fprintf(stderr, "sievelab-gui: renderer: %s\n", error.c_str());
+    g.status = 1;
+    glfwSetWindowShouldClose(window, GLFW_TRUE);
   }
+  if (o.speed_limit > 0) sim.push(SetSpeedLimit{o.speed_limit});
+  if (o.run_for_s > 0) sim.push(RunTo{o.live_t_s > 0 ? o.live_t_s : o.run_for_s});
+  sim.start();
+  g.script.targeted_run = 1;  // the first run's "run to" is queued already
+
+  while (!glfwWindowShouldClose(window)) run_frame(g);
 
   // Simulation::settle cannot be interrupted: hide the window rather than leave it frozen
   // while the thread finishes one.
   glfwHideWindow(window);
   if (sim.latest().status.phase == RunPhase::settling || sim.latest().status.phase == RunPhase::building)
     std::fprintf(stderr, "sievelab-gui: waiting for the bed to finish settling...\n");
+  if (g.recorder.recording()) note(g, "recorded " + std::to_string(g.recorder.stop()) + " frames to " + g.recorder.target(), false);
   sim.stop();
   sim.acquire();
-  print_summary(sim.latest(), ui_fps);
-  view_fb.reset();  // GL objects go with the context still current
-  renderer.reset();
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
+  print_summary(sim.latest(), g.ui_fps);
+  g.view_fb.reset();  // GL objects go with the context still current
+  g.renderer.reset();
+  stop_imgui();
   glfwDestroyWindow(window);
   glfwTerminate();
-  return status;
+  return g.status;
 }
 
 }  // namespace sievelab

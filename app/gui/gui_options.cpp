@@ -1,7 +1,10 @@
 #include "app/gui/gui_options.hpp"
 
+#include <cstdio>
+
 #include <CLI/CLI.hpp>
 
+#include "app/gui/gui_keys.hpp"
 #include "render/camera.hpp"
 #include "render/colour_map.hpp"
 #include "render/frame_writer.hpp"
@@ -36,6 +39,15 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
       ->check(CLI::PositiveNumber);
   app.add_option("--screenshot", out.screenshot, "scripted: write the window as a PNG when the run is there");
   app.add_flag("--quit", out.quit, "scripted: close after the run (and the screenshot)");
+  app.add_option("--output-dir", out.output_dir, "folder of the numbered screenshots (Ctrl+S) and recordings (Ctrl+R)")
+      ->default_val(out.output_dir);
+  app.add_option("--press", out.press, "scripted: keys to press at the run's end, one a frame (e.g. F1,ctrl+s)")
+      ->delimiter(',')
+      ->type_name("KEYS");
+  app.add_option("--drop", out.drop, "scripted: drop this scene file on the window at the first frame");
+  std::string live;
+  app.add_option("--live-change", live, "scripted: T,F,A - at t = T s set F Hz and A mm live, then run to --run-for")
+      ->type_name("T,F,A");
   app.add_option("--timeout", out.timeout_s, "scripted: give up after this many wall seconds (exit 1)")
       ->check(CLI::NonNegativeNumber);
   try {
@@ -52,6 +64,19 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
   if (!parse_frame_size(size, out.width_px, out.height_px)) problem = "--size " + size + ": expected WIDTHxHEIGHT";
   else if (!parse_view_preset(out.view, view)) problem = "--view " + out.view + ": expected oblique, top or side";
   else if (!parse_colour_by(out.colour, colour)) problem = "--colour " + out.colour + ": expected size, speed or height";
+  for (const std::string& chord : out.press) {
+    int key = 0, mods = 0;
+    if (problem.empty() && (!parse_key_chord(chord, key, mods) || !action_for(key, mods)))
+      problem = "--press " + chord + ": not a key of the window (see the F1 help)";
+  }
+  if (problem.empty() && !live.empty()) {
+    char tail = 0;
+    if (std::sscanf(live.c_str(), "%lf,%lf,%lf%c", &out.live_t_s, &out.live_frequency_hz, &out.live_amplitude_mm,
+                    &tail) != 3 || !(out.live_t_s > 0) || !(out.live_frequency_hz > 0) || !(out.live_amplitude_mm >= 0))
+      problem = "--live-change " + live + ": expected T,F,A with T > 0 s, F > 0 Hz, A >= 0 mm";
+    else if (!(out.run_for_s > out.live_t_s))
+      problem = "--live-change " + live + ": needs --run-for later than its time";
+  }
   if (!problem.empty()) {
     std::fprintf(stderr, "sievelab-gui: %s\n", problem.c_str());
     return 2;

@@ -1,9 +1,13 @@
 // The window's command line:
 //   sievelab-gui [--scene S] [--set k=v ...] [--size WxH] [--threads N] [--paused]
 //                [--speed-limit R] [--view oblique|top|side] [--colour size|speed|height]
-//                [--samples N] [--run-for T] [--screenshot out.png] [--quit] [--timeout S]
+//                [--samples N] [--output-dir D] [--run-for T] [--screenshot out.png] [--quit]
+//                [--timeout S] [--press KEYS] [--drop FILE] [--live-change T,F,A]
 // Scripted mode (tests, reports): --run-for T runs to simulated time T and pauses there;
-// --screenshot writes the whole window as a PNG once the run is there (or at once without
+// --live-change T,F,A first runs to T, sets F (Hz) and A (mm) live, then runs on to --run-for;
+// --drop FILE drops a scene file on the window at the first frame (the event GLFW would
+// deliver); --press KEYS presses keys ("F1,ctrl+s", see gui_keys.hpp) one a frame once the
+// run is there; --screenshot writes the whole window as a PNG after that (or at once without
 // --run-for); --quit closes the window afterwards.
 #pragma once
 #include <string>
@@ -26,10 +30,15 @@ struct GuiOptions {
   std::string colour = "size";
   int samples = 4;                   // multisampling of the 3D view
   double fps = 30;                   // the UI's frame cap
+  std::string output_dir = ".";      // numbered screenshots and recordings (sievelab-gui-NNNN.*)
   double run_for_s = -1;             // < 0: not scripted
   std::string screenshot;
   bool quit = false;
   double timeout_s = 0;              // scripted: give up after this much wall time (0: never)
+  std::vector<std::string> press;    // scripted: key chords, pressed one a frame at the run's end
+  std::string drop;                  // scripted: a scene file dropped at the first frame
+  double live_t_s = -1, live_frequency_hz = 0, live_amplitude_mm = 0;  // scripted --live-change
+  bool scripted() const { return run_for_s > 0 || !screenshot.empty() || quit; }
 };
 
 // Parses argv into `out`. Returns -1 to go on, or the exit status to return at once (0 after

@@ -1,6 +1,7 @@
 #include "app/gui/panels.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -46,10 +47,22 @@ void note(PanelState& s, std::string text, bool error) {
   s.message_is_error = error;
 }
 
+// The scene files opened before (newest first): choosing one loads it.
+void recent_files_combo(PanelContext& c) {
+  const std::vector<std::string>& recent = c.recent.entries();
+  if (recent.empty()) return;
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##recent", "recent files...")) {
+    for (const std::string& path : recent)
+      if (ImGui::Selectable(path.c_str())) c.window.load_requests.push_back(path);
+    ImGui::EndCombo();
+  }
+}
+
 void scene_section(PanelState& s, PanelContext& c) {
   const Scene& scene = c.frame.status.scene;
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Text("%s", scene.name.c_str());
+  ImGui::TextWrapped("%s", scene.name.c_str());
 
   // The paper's presets (assets/scenes), one per figure or table.
   if (s.presets.empty()) s.presets = list_presets();
@@ -77,14 +90,7 @@ void scene_section(PanelState& s, PanelContext& c) {
   ImGui::SetNextItemWidth(-110);
   ImGui::InputText("##path", &s.scene_path);
   ImGui::SameLine();
-  if (ImGui::Button("Load")) {
-    try {
-      c.sim.push(LoadScene{load_scene_file(s.scene_path).scene});
-      note(s, "loaded " + s.scene_path, false);
-    } catch (const std::exception& e) {
-      note(s, e.what(), true);
-    }
-  }
+  if (ImGui::Button("Load")) c.window.load_requests.push_back(s.scene_path);
   ImGui::SameLine();
   if (ImGui::Button("Save")) {
     try {
@@ -95,6 +101,7 @@ void scene_section(PanelState& s, PanelContext& c) {
     }
   }
 
+  recent_files_combo(c);
   // Edits rebuild the run (a reset), so numbers apply when the field is left, not per key.
   if (ImGui::Combo("mesh", &s.mesh_kind, kMeshNames, IM_ARRAYSIZE(kMeshNames)))
     c.sim.push(SetMeshKind{kMeshKinds[s.mesh_kind]});
@@ -120,16 +127,19 @@ void scene_section(PanelState& s, PanelContext& c) {
     }
     ImGui::EndCombo();
   }
-  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.3f);
+  // Label above, two fields side by side: fits the narrowest column (320 px).
+  ImGui::TextUnformatted("diameters small / large (mm)");
+  ImGui::PushItemWidth((ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2);
   ImGui::InputFloat("##small", &s.small_mm, 0, 0, "%.2f");
   const bool small_done = ImGui::IsItemDeactivatedAfterEdit();
   ImGui::SameLine();
-  ImGui::InputFloat("small / large (mm)", &s.large_mm, 0, 0, "%.2f");
+  ImGui::InputFloat("##large", &s.large_mm, 0, 0, "%.2f");
   if (small_done || ImGui::IsItemDeactivatedAfterEdit()) c.sim.push(SetSizePair{s.small_mm * 1e-3, s.large_mm * 1e-3});
+  ImGui::TextUnformatted("counts small / large");
   ImGui::InputInt("##nsmall", &s.small_count, 0);
   const bool counts_small_done = ImGui::IsItemDeactivatedAfterEdit();
   ImGui::SameLine();
-  ImGui::InputInt("small / large count", &s.large_count, 0);
+  ImGui::InputInt("##nlarge", &s.large_count, 0);
   if (counts_small_done || ImGui::IsItemDeactivatedAfterEdit()) c.sim.push(SetCounts{s.small_count, s.large_count});
   ImGui::PopItemWidth();
   if (ImGui::Combo("arrangement", &s.arrangement, kArrangementNames, IM_ARRAYSIZE(kArrangementNames)))
@@ -168,31 +178,49 @@ void vibration_section(PanelState& s, PanelContext& c) {
     ImGui::TextColored(unsafe ? ImVec4(0.8f, 0.1f, 0.1f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_Text),
                        "dt %.3g us, critical %.3g us (%.0f%%)", ts.dt_s * 1e6, ts.critical_s * 1e6,
                        100 * ts.dt_s / ts.critical_s);
-    ImGui::TextDisabled("Rayleigh %.3g us, Hertz contact %.3g us", ts.rayleigh_s * 1e6, ts.hertz_contact_s * 1e6);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Rayleigh %.3g us, Hertz contact %.3g us", ts.rayleigh_s * 1e6, ts.hertz_contact_s * 1e6);
+    ImGui::PopStyleColor();
   }
 }
 
-void view_section(PanelState& s, PanelContext& c) {
-  (void)s;
+void view_section(PanelContext& c) {
   if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  int mode = static_cast<int>(c.view.mode);
+  ViewSettings& v = c.view;
+  int mode = static_cast<int>(v.mode);
   ImGui::RadioButton("orbit", &mode, 0);
   ImGui::SameLine();
-  ImGui::RadioButton("top: blocking map", &mode, 1);
+  ImGui::RadioButton("top (map)", &mode, 1);
   ImGui::SameLine();
   ImGui::RadioButton("side", &mode, 2);
-  c.view.mode = static_cast<ViewMode>(mode);
-  int colour = index_of(kColours, c.view.colour_by);
-  if (ImGui::Combo("colour by", &colour, kColourNames, IM_ARRAYSIZE(kColourNames))) c.view.colour_by = kColours[colour];
-  ImGui::Checkbox("column wall", &c.view.show_column);
+  v.mode = static_cast<ViewMode>(mode);
+  int colour = index_of(kColours, v.colour_by);
+  if (ImGui::Combo("colour by", &colour, kColourNames, IM_ARRAYSIZE(kColourNames))) v.colour_by = kColours[colour];
+  ImGui::Checkbox("particles", &v.show_particles);
   ImGui::SameLine();
-  int samples = c.view.samples;
+  ImGui::Checkbox("small", &v.show_small);
+  ImGui::SameLine();
+  ImGui::Checkbox("large", &v.show_large);
+  ImGui::Checkbox("highlight plugs", &v.highlight_plugging);
+  help_marker("The particles that block an aperture now, in the blocked-aperture red (P).");
+  ImGui::Checkbox("cut at y (mm)", &v.cut);
+  if (v.cut) {
+    const float r_mm = static_cast<float>(c.frame.snapshot.column_diameter_m * 500);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::SliderFloat("##cut", &v.cut_y_mm, -r_mm, r_mm, "%.0f");
+  }
+  ImGui::Checkbox("column wall", &v.show_column);
+  ImGui::SameLine();
+  int samples = v.samples;
   ImGui::SetNextItemWidth(60);
-  if (ImGui::Combo("MSAA", &samples, "0\0001\0002\0003\0004\0\0")) c.view.samples = samples;
-  if (ImGui::Button("Reset camera")) c.view.orbit.reset();
+  if (ImGui::Combo("MSAA", &samples, "0\0001\0002\0003\0004\0\0")) v.samples = samples;
+  if (ImGui::Button("Reset camera")) v.orbit.reset();
   ImGui::SameLine();
-  if (ImGui::Button("Clear previous runs")) c.history.clear_previous();
-  ImGui::TextDisabled("left drag: orbit, right drag: pan, wheel: zoom");
+  if (ImGui::Button("Clear old runs")) c.history.clear_previous();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Left drag: orbit, right drag: pan, wheel: zoom. F1: all keys. Tab hides this column.");
+  ImGui::PopStyleColor();
 }
 
 }  // namespace
@@ -221,7 +249,7 @@ void draw_controls_panel(PanelState& s, PanelContext& c) {
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
   scene_section(s, c);
   vibration_section(s, c);
-  view_section(s, c);
+  view_section(c);
   ImGui::PopItemWidth();
   if (!s.message.empty()) {
     ImGui::Separator();
@@ -238,68 +266,108 @@ void draw_controls_panel(PanelState& s, PanelContext& c) {
   ImGui::End();
 }
 
+int steps_per_period(const SimStatus& st) {
+  const double f_hz = st.scene.vibration.frequency_hz, dt_s = st.time_step.dt_s;
+  if (!(f_hz > 0) || !(dt_s > 0)) return 1;
+  return std::max(1, static_cast<int>(std::lround(1 / (f_hz * dt_s))));
+}
+
+void replay_step(WindowState& w, const SnapshotRing& ring, SimulationThread& sim, int delta) {
+  if (ring.empty()) return;
+  if (!w.replaying) {
+    w.replaying = true;
+    sim.set_paused(true);  // a plug forms in the snapshots kept so far: hold the run still
+    w.replay_index = ring.size() - 1;
+  }
+  const long k = static_cast<long>(w.replay_index) + delta;
+  w.replay_index = static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(ring.size()) - 1));
+}
+
 void draw_toolbar(PanelState& s, PanelContext& c) {
   place(c.layout.toolbar);
   ImGui::Begin("Run", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   const SimStatus& st = c.frame.status;
   const bool paused = c.sim.paused();
-  if (ImGui::Button(paused ? "Play" : "Pause")) c.sim.set_paused(!paused);
+  if (ImGui::Button(paused ? "Play" : "Pause", ImVec2(56, 0))) {
+    c.sim.set_paused(!paused);
+    c.window.replaying = false;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Step")) {
     c.sim.set_paused(true);
     c.sim.push(StepOnce{1});
   }
   ImGui::SameLine();
+  if (ImGui::Button("Period")) {
+    c.sim.set_paused(true);
+    c.sim.push(StepOnce{steps_per_period(st)});
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one vibration period 1/F: %d steps (Shift+Right)", steps_per_period(st));
+  ImGui::SameLine();
   if (ImGui::Button("Reset")) c.sim.push(Reset{});
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(70);
+  ImGui::SetNextItemWidth(56);
   ImGui::InputFloat("##runto", &s.run_to_s, 0, 0, "%.3g");
   ImGui::SameLine();
   if (ImGui::Button("Run to t (s)")) c.sim.push(RunTo{s.run_to_s});
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(70);
+  if (ImGui::Button("Shot")) c.window.screenshot_requested = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("screenshot sievelab-gui-NNNN.png (Ctrl+S)");
+  ImGui::SameLine();
+  if (ImGui::Button(c.window.recording ? "Stop rec" : "Record")) c.window.record_toggle_requested = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("record the window (Ctrl+R): MP4 with ffmpeg, else a PNG folder");
+
+  ImGui::SetNextItemWidth(56);
   ImGui::InputFloat("max real-time factor", &s.speed_limit, 0, 0, "%.3g");
   if (ImGui::IsItemDeactivatedAfterEdit()) c.sim.push(SetSpeedLimit{std::max(0.0f, s.speed_limit)});
   help_marker("Speed limit: at most this many simulated seconds per wall second (0: none).");
   ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) s.screenshot_requested = true;
-
-  const Snapshot& snap = c.frame.snapshot;
-  const double run_rtf = st.run_wall_s > 0 ? st.run_sim_s / st.run_wall_s : 0;
-  ImGui::Text("%-8s t = %.4f s   %.0f steps/s   real-time factor %.3g (run %.3g)   particles %d   blocked %d   "
-              "run %llu   UI %.0f fps",
-              to_string(st.phase), snap.t_s, st.steps_per_second, st.real_time_factor, run_rtf,
-              static_cast<int>(snap.x_m.size()), snap.latest.blocked_apertures,
-              static_cast<unsigned long long>(st.run_id), c.ui_frames_per_s);
+  ImGui::Checkbox("info (F2)", &c.window.show_info);
+  ImGui::SameLine();
+  ImGui::Checkbox("help (F1)", &c.window.show_help);
+  if (c.window.recording) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "REC");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.window.recording_target.c_str());
+  }
   if (!st.error.empty()) {
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", st.error.c_str());
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "error (hover)");
+    ImGui::PopTextWrapPos();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", st.error.c_str());
   }
   ImGui::End();
 }
 
-void draw_plot_panels(PanelContext& c) {
-  const std::vector<RunCurve> runs = c.history.curves();
-  const struct {
-    const PixelRect& rect;
-    PlotSpec spec;
-    const char* id;
-  } plots[] = {{c.layout.residue_plot, residue_time_plot(runs), "##residue"},
-               {c.layout.blocking_plot, blocking_time_plot(runs), "##blocking"}};
-  PlotStyle style;
-  if (c.fonts.regular) style.font_px = c.fonts.regular->FontSize;
-  if (c.fonts.title) style.title_font_px = c.fonts.title->FontSize;
-  for (const auto& p : plots) {
-    place(p.rect);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
-    ImGui::Begin(p.id, nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-    const PlotPrimitives primitives = layout_plot(p.spec, p.rect.width(), p.rect.height(), style, imgui_text_width(c.fonts));
-    draw_plot(*ImGui::GetWindowDrawList(), ImVec2(p.rect.x0, p.rect.y0), primitives, c.fonts);
-    ImGui::End();
-    ImGui::PopStyleVar(2);
+void draw_replay_bar(PanelContext& c) {
+  const SnapshotRing& ring = c.ring;
+  if (ring.size() < 2) return;
+  const PixelRect& r = c.layout.view3d;
+  const float h = 34;
+  ImGui::SetNextWindowPos(ImVec2(r.x0 + 8, r.y1 - h - 6), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.width() - 16, h), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("##replay", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  WindowState& w = c.window;
+  if (ImGui::Button(w.replaying ? "Live" : "Replay", ImVec2(56, 0))) {
+    if (w.replaying) w.replaying = false;
+    else replay_step(w, ring, c.sim, 0);
   }
+  ImGui::SameLine();
+  int index = static_cast<int>(w.replaying ? std::min(w.replay_index, ring.size() - 1) : ring.size() - 1);
+  const double shown_t_s = ring.at(static_cast<std::size_t>(index)).t_s;
+  char label[96];
+  std::snprintf(label, sizeof label, "t = %.3f s (%.2f s back)", shown_t_s, ring.newest_t_s() - shown_t_s);
+  ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - 150));
+  if (ImGui::SliderInt("##scrub", &index, 0, static_cast<int>(ring.size()) - 1, label)) {
+    replay_step(w, ring, c.sim, 0);
+    w.replay_index = static_cast<std::size_t>(index);
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu kept, %.1f/%.0f MB", ring.size(), static_cast<double>(ring.bytes()) / (1 << 20),
+                      static_cast<double>(ring.budget_bytes()) / (1 << 20));
+  ImGui::End();
 }
 
 }  // namespace sievelab

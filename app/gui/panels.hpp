@@ -9,8 +9,10 @@
 
 #include "app/gui/orbit_camera.hpp"
 #include "app/gui/plot_draw.hpp"
+#include "app/gui/recent_files.hpp"
 #include "app/gui/run_history.hpp"
 #include "app/gui/sim_thread.hpp"
+#include "app/gui/snapshot_ring.hpp"
 #include "app/gui/window_layout.hpp"
 #include "app/scene/presets.hpp"
 #include "render/camera.hpp"
@@ -27,7 +29,26 @@ struct ViewSettings {
   bool show_column = true;
   int samples = 4;
   OrbitCamera orbit;
+  // particle filters (render/snapshot_renderer.hpp RenderOptions)
+  bool show_particles = true, show_small = true, show_large = true;
+  bool cut = false;
+  float cut_y_mm = 0;            // with cut: the spheres with y <= this are drawn
+  bool highlight_plugging = false;
   bool operator==(const ViewSettings&) const = default;
+};
+
+// The window's own switches (not the run's): overlays, hidden panels, requests of this frame,
+// the replay position.
+struct WindowState {
+  bool show_help = false, show_info = true;
+  PanelVisibility visible;
+  bool screenshot_requested = false;  // the next numbered sievelab-gui-NNNN.png
+  bool record_toggle_requested = false;
+  bool recording = false;
+  std::string recording_target;
+  bool replaying = false;
+  std::size_t replay_index = 0;       // into the ring, while replaying
+  std::vector<std::string> load_requests;  // scene files to load (dropped, recent, typed)
 };
 
 // What the panels keep between frames: the edit fields, which follow the run's scene whenever
@@ -44,10 +65,8 @@ struct PanelState {
   std::vector<Preset> presets;
   int preset = 0;
   std::string scene_path = "scene.toml";
-  std::string screenshot_path = "sievelab-gui.png";
   std::string message;      // of the last load / save / screenshot
   bool message_is_error = false;
-  bool screenshot_requested = false;
 };
 
 struct PanelContext {
@@ -55,10 +74,19 @@ struct PanelContext {
   const SimFrame& frame;
   RunHistory& history;
   ViewSettings& view;
+  WindowState& window;
+  const SnapshotRing& ring;
+  RecentFiles& recent;
   PlotFonts fonts;
   WindowLayout layout;
   double ui_frames_per_s = 0;
 };
+
+// Steps in one vibration period 1/F at the run's dt (Shift+Right), at least 1.
+int steps_per_period(const SimStatus& status);
+// Leaves the replay when it is on, else pauses and shows the snapshot `back` steps before the
+// newest kept one (clamped to the ring).
+void replay_step(WindowState& window, const SnapshotRing& ring, SimulationThread& sim, int back);
 
 // Copies the run's scene into the edit fields when a new run has started.
 void sync_panel_state(PanelState& state, const SimFrame& frame);
@@ -66,5 +94,7 @@ void sync_panel_state(PanelState& state, const SimFrame& frame);
 void draw_controls_panel(PanelState& state, PanelContext& context);
 void draw_toolbar(PanelState& state, PanelContext& context);
 void draw_plot_panels(PanelContext& context);
+// The replay bar along the bottom of the 3D view: drag back through the ring.
+void draw_replay_bar(PanelContext& context);
 
 }  // namespace sievelab

@@ -38,9 +38,11 @@ void draw_plot(ImDrawList& list, ImVec2 origin, const PlotPrimitives& plot, cons
     } else if (const auto* line = std::get_if<PlotPolyline>(&item)) {
       points.clear();
       for (const auto& p : line->points_px) points.push_back(at(p[0], p[1]));
-      if (points.size() >= 2)
-        list.AddPolyline(points.data(), static_cast<int>(points.size()), to_imgui(line->colour), ImDrawFlags_None,
-                         line->width_px);
+      // One quad per segment, not one polyline: ImGui's joined polyline folds at the sharp
+      // reversals of a sampled curve (B(t) swings within a period), leaving a steep stretch
+      // as dots.
+      for (std::size_t k = 1; k < points.size(); ++k)
+        list.AddLine(points[k - 1], points[k], to_imgui(line->colour), line->width_px);
     } else if (const auto* t = std::get_if<PlotText>(&item)) {
       ImFont* font = font_for(fonts, t->size_px);
       const char* begin = t->text.data();

@@ -14,6 +14,9 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+// An exponential mean over about 50 calls (the first call sets it).
+void smooth(double& mean_s, double sample_s) { mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) / 50; }
+
 template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
@@ -150,6 +153,7 @@ void SimulationLoop::apply(const Command& command, Scene& next, bool& rebuild) {
                      s->vibration.amplitude_m = c.amplitude_m;
                    }
                    if (sim_) sim_->set_vibration(c.frequency_hz, c.amplitude_m);
+                   if (sim_) status_.vibration_changed_t_s = sim_->time_s();
                  },
                  [&](const SetMeshKind& c) { next.mesh.kind = c.kind; rebuild = true; },
                  [&](const SetSizePair& c) {
@@ -242,6 +246,7 @@ void SimulationLoop::step_once() {
     return;
   }
   const auto after = Clock::now();
+  smooth(status_.step_wall_s, seconds(after - before));
   // Wall time of the stretch since the previous step: the step, the commands and any
   // speed-limit sleep between them (so that a limited run reports the limited rate).
   status_.run_wall_s += seconds(after - last_step_wall_);
@@ -274,7 +279,9 @@ void SimulationLoop::step_once() {
 }
 
 void SimulationLoop::sample() {
+  const auto before = Clock::now();
   sim_->sample();
+  smooth(status_.sample_wall_s, seconds(Clock::now() - before));
   const double dt_s = sim_->time_step().dt_s;
   next_sample_ = static_cast<std::uint64_t>((sim_->time_s() + 0.5 * dt_s) / scene_.output.every_s) + 1;
 }
@@ -282,8 +289,15 @@ void SimulationLoop::sample() {
 void SimulationLoop::publish() {
   if (status_.phase == RunPhase::running || status_.phase == RunPhase::paused) status_.phase = running_phase();
   SimFrame& frame = frames_.back();
+  const auto before = Clock::now();
   if (sim_) frame.snapshot = sim_->snapshot();
   else frame.snapshot = Snapshot{};
+  if (sim_) {
+    smooth(status_.snapshot_wall_s, seconds(Clock::now() - before));
+    const EnergyLedger e = sim_->energy();
+    status_.energy_residual_j = e.residual_j();
+    status_.energy_scale_j = e.kinetic_j + std::abs(e.potential_j) + e.elastic_j + std::abs(e.work_in_j);
+  }
   frame.status = status_;
   frame.sequence = ++sequence_;
   frames_.publish();

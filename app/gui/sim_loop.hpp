@@ -43,6 +43,15 @@ struct SimStatus {
   double run_sim_s = 0;
   std::uint64_t run_steps = 0;
   double settle_wall_s = 0;              // how long this run's settling took
+  double vibration_changed_t_s = 0;      // simulated time of the last live change of F or A
+  // The energy ledger at the publication (core/sim/simulation.hpp EnergyLedger): the residual
+  // is what an exact integration would keep at 0, judged against the bed's energy scale
+  // (kinetic + |potential| + elastic + work in).
+  double energy_residual_j = 0, energy_scale_j = 0;
+  // Wall time per call of what the loop calls, smoothed over ~50 calls: Simulation::step (the
+  // neighbour list, contacts, mesh and integration together: the core keeps no per-stage
+  // clock), the diagnostics sample, and the snapshot copy of a publication.
+  double step_wall_s = 0, sample_wall_s = 0, snapshot_wall_s = 0;
   std::vector<std::string> warnings;     // the simulation's
   std::string error;                     // the last refused command or the stability stop; "" if none
   std::uint64_t commands_applied = 0;    // over the loop's life

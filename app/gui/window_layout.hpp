@@ -25,8 +25,15 @@ struct WindowLayout {
   PixelRect blocking_plot;  // B(t), previous runs grey
 };
 
-// Column of controls 28% of the width (320-440 px); on the right the 3D view over a 76 px
+// The panels the user has hidden (Tab: the control column, Shift+Tab: the plots).
+struct PanelVisibility {
+  bool controls = true;
+  bool plots = true;
+};
+
+// Column of controls 28% of the width (320-440 px); on the right the 3D view over a 64 px
 // toolbar over the two plots side by side (the plots take 44% of the height below the bar).
-WindowLayout compute_window_layout(int width_px, int height_px);
+// A hidden panel's rectangle is empty and the 3D view takes its place.
+WindowLayout compute_window_layout(int width_px, int height_px, PanelVisibility visible = {});
 
 }  // namespace sievelab

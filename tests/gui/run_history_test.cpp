@@ -58,3 +58,45 @@ TEST(RunHistory, KeepsAtMostTheNewestPreviousRunsAndSkipsEmptyOnes) {
 
 }  // namespace
 }  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+// A live change of F and A cuts the run's curve where the simulation made it (not where the
+// UI first saw it): each segment keeps its own label, and the plots get the mark.
+TEST(RunHistory, ALiveChangeIsMarkedAndEachSegmentKeepsItsLabel) {
+  RunHistory history;
+  SimFrame f = frame(1, 1, 10);  // samples at 0 .. 0.09 s, F = 28 Hz
+  f.status.scene.vibration.amplitude_m = 1.5e-3;
+  f.snapshot.t_s = 0.05;
+  history.update(f);
+  f.sequence = 2;
+  f.snapshot.t_s = 0.07;                        // the UI sees it later ...
+  f.status.vibration_changed_t_s = 0.045;       // ... than the simulation made it
+  f.status.scene.vibration.frequency_hz = 40;
+  f.status.scene.vibration.amplitude_m = 2.5e-3;
+  history.update(f);
+  f.sequence = 3;
+  f.status.vibration_changed_t_s = 0.06;        // the same drag of the slider, 15 ms on
+  f.status.scene.vibration.amplitude_m = 2.0e-3;
+  history.update(f);
+  ASSERT_EQ(history.marks().size(), 1u);
+  EXPECT_DOUBLE_EQ(history.marks()[0].t_s, 0.045);
+  EXPECT_DOUBLE_EQ(history.marks()[0].frequency_hz, 40);
+  EXPECT_DOUBLE_EQ(history.marks()[0].amplitude_m, 2.0e-3);
+  const auto curves = history.curves();
+  ASSERT_EQ(curves.size(), 2u);
+  EXPECT_NE(curves[0].name.find("F = 28 Hz, A = 1.5 mm"), std::string::npos) << curves[0].name;
+  EXPECT_NE(curves[1].name.find("F = 40 Hz, A = 2 mm"), std::string::npos) << curves[1].name;
+  EXPECT_DOUBLE_EQ(curves[0].samples.back().t_s, 0.04);   // before the change
+  EXPECT_DOUBLE_EQ(curves[1].samples.front().t_s, 0.04);  // joined to the first segment
+  EXPECT_DOUBLE_EQ(curves[1].samples.back().t_s, 0.09);
+
+  history.update(frame(4, 2, 3));  // a reset: the marks were the old run's
+  EXPECT_TRUE(history.marks().empty());
+  ASSERT_EQ(history.curves().size(), 2u);
+  EXPECT_NE(history.curves()[0].name.find("F = 40 Hz"), std::string::npos);  // the old run, by its last label
+}
+
+}  // namespace
+}  // namespace sievelab
