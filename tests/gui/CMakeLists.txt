@@ -5,6 +5,8 @@
 #                       "tsan": the lead's CI runs it in a -DSIEVELAB_SANITIZE=thread build
 #   gui_window          the real window under Xvfb in scripted mode, its screenshot checked;
 #                       label "gui"
+#   gui_window_features its keys (F1, Ctrl+S), a live change's mark, the layout at 1024x768
+#                       and 1366x768, a dropped scene file; label "gui"
 add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp orbit_camera_test.cpp
                          run_history_test.cpp snapshot_ring_test.cpp window_files_test.cpp gui_keys_test.cpp)
 target_link_libraries(gui_tests PRIVATE sievelab_gui_sim sievelab_gui_view GTest::gtest GTest::gtest_main)
@@ -21,4 +23,13 @@ target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FI
                                                    SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui_window COMMAND gui_window_test)
 set_tests_properties(gui_window PROPERTIES LABELS gui TIMEOUT 900
+                     ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
+
+# The window's keys, plots, layout and drag-and-drop, under Xvfb (window_features_test.cpp).
+add_executable(gui_window_features_test window_features_test.cpp)
+target_link_libraries(gui_window_features_test PRIVATE sievelab_gui_view GTest::gtest GTest::gtest_main)
+target_compile_definitions(gui_window_features_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
+                                                            SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME gui_window_features COMMAND gui_window_features_test)
+set_tests_properties(gui_window_features PROPERTIES LABELS gui TIMEOUT 900
                      ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")

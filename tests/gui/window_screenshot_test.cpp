@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "app/gui/window_layout.hpp"
+#include "tests/gui/window_test_support.hpp"
 #include "render/colour_map.hpp"
 #include "render/image.hpp"
 #include "render/plot_presets.hpp"
@@ -22,10 +23,7 @@ namespace sievelab {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool on_path(const char* program) {
-  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
-}
+using namespace window_test;
 
 struct Rgb {
   float r, g, b;
@@ -40,37 +38,16 @@ bool shaded_like(const std::array<std::uint8_t, 4>& px, const Rgb& c) {
   return np > 0.3f * nc && dot / (np * nc) > 0.995f;
 }
 
-bool equals_rgb(const std::array<std::uint8_t, 4>& px, int r, int g, int b, int tolerance) {
-  return std::abs(px[0] - r) <= tolerance && std::abs(px[1] - g) <= tolerance && std::abs(px[2] - b) <= tolerance;
-}
-
-template <class Pred>
-long count_in(const RgbaImage& image, const PixelRect& rect, Pred pred) {
-  long n = 0;
-  for (int y = static_cast<int>(rect.y0); y < static_cast<int>(rect.y1) && y < image.height; ++y)
-    for (int x = static_cast<int>(rect.x0); x < static_cast<int>(rect.x1) && x < image.width; ++x) n += pred(image.at(x, y));
-  return n;
-}
-
 TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
-  const bool have_display = std::getenv("DISPLAY") != nullptr;
-  if (!have_display && !on_path("xvfb-run")) GTEST_SKIP() << "neither a DISPLAY nor xvfb-run (apt-get install xvfb)";
+  if (!have_display()) GTEST_SKIP() << "neither a DISPLAY nor xvfb-run (apt-get install xvfb)";
   const int width = 1280, height = 800;
   const fs::path dir = fs::path(SIEVELAB_TEST_OUT_DIR) / "window_test";
-  fs::create_directories(dir);
-  const fs::path png = dir / "window.png", log = dir / "window.log";
+  const fs::path png = dir / "window.png";
   fs::remove(png);
-  // 100 spheres placed loose and not settled (settling a bed costs minutes here): they fall
-  // onto the woven mesh and the first small ones pass it before t = 0.3 s.
-  std::ostringstream command;
-  if (!have_display) command << "xvfb-run -a -s '-screen 0 1600x1000x24' ";
-  command << "'" << SIEVELAB_GUI_EXE << "' --scene default --set particles.large_count=60 --set particles.small_count=40"
-          << " --set particles.settle=false --run-for 0.3 --size " << width << "x" << height << " --screenshot '"
-          << png.string() << "' --quit --timeout 600 > '" << log.string() << "' 2>&1";
-  const int status = std::system(command.str().c_str());
-  std::ifstream log_in(log);
-  const std::string output((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(status, 0) << command.str() << "\n" << output;
+  const WindowRun run = run_window(dir, std::string(kSmallBed) + " --run-for 0.3 --size " + std::to_string(width) + "x" +
+                                            std::to_string(height) + " --screenshot '" + png.string() + "'");
+  const std::string& output = run.output;
+  ASSERT_EQ(run.status, 0) << run.command << "\n" << output;
   std::printf("%s", output.c_str());
 
   RgbaImage image;
@@ -89,7 +66,6 @@ TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
   EXPECT_GT(count_in(image, layout.controls, panel_bg), 0.4 * controls_area);
   EXPECT_GT(count_in(image, layout.toolbar, panel_bg), 0.3 * toolbar_area);
   // ... and the panels have something in them: text and widgets darker than the background.
-  const auto ink = [](const auto& px) { return px[0] + px[1] + px[2] < 3 * 128; };
   EXPECT_GT(count_in(image, layout.controls, ink), 2000);
 
   // The bed: both size classes in the 3D view (100 spheres of 7 and 10.5 mm at ~1.3 px/mm).
