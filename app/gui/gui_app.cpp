@@ -74,48 +74,6 @@ void set_style() {
   style.WindowBorderSize = 1;
 }
 
-// The 3D view's window: no background (the bed is copied in underneath), the mouse camera,
-// and a line of text over the picture.
-void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimFrame& frame, const Snapshot& s) {
-  const PixelRect& r = layout.view3d;
-  ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(r.width(), r.height()), ImGuiCond_Always);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
-  ImGui::Begin("##view", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
-                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
-  ImGui::SetCursorScreenPos(ImVec2(r.x0, r.y0));
-  ImGui::InvisibleButton("##bed", ImVec2(r.width(), r.height()),
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
-  const ImGuiIO& io = ImGui::GetIO();
-  const SceneExtent extent = scene_extent(frame.snapshot);
-  if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
-    if (io.MouseDown[0]) {
-      view.mode = ViewMode::orbit;
-      view.orbit.orbit(io.MouseDelta.x, io.MouseDelta.y);
-    } else if (io.MouseDown[1] || io.MouseDown[2]) {
-      view.orbit.pan(io.MouseDelta.x, io.MouseDelta.y, r.height(), extent);
-    }
-  }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0) view.orbit.zoom_by(io.MouseWheel);
-
-  const SimStatus& st = frame.status;
-  int countable = static_cast<int>(s.apertures.size()), blocked = 0;
-  for (const ApertureState& a : s.apertures) blocked += a.blocked;
-  char line[200];
-  std::snprintf(line, sizeof line, "%s   t = %.3f s   %s   blocked %d of %d apertures", to_string(st.phase), s.t_s,
-                to_string(st.scene.mesh.kind), blocked, countable);
-  ImDrawList* list = ImGui::GetWindowDrawList();
-  list->AddText(ImVec2(r.x0 + 10, r.y0 + 8), IM_COL32(30, 30, 40, 255), line);
-  if (st.phase == RunPhase::settling || st.phase == RunPhase::building)
-    list->AddText(ImVec2(r.x0 + 10, r.y0 + 28), IM_COL32(160, 60, 0, 255),
-                  "settling the bed on the closed shutter (t = 0 when it opens)...");
-  ImGui::End();
-  ImGui::PopStyleVar(2);
-}
-
 RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot, int width, int height) {
   RenderOptions o;
   o.colour_by = view.colour_by;

@@ -26,6 +26,9 @@ struct ShownSnapshot {
 // along x, O(n log n + n k)).
 int count_contacts(const Snapshot& snapshot);
 
+// The 3D view's own ImGui window: no background (the bed is copied in underneath), the mouse
+// camera, and a line of text over the picture (phase, t, mesh, blocked apertures).
+void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimFrame& frame, const Snapshot& shown);
 void draw_help_overlay(WindowState& window, const WindowLayout& layout);
 void draw_info_overlay(const PanelContext& context, const ShownSnapshot& shown, const UiTimes& times);
 void draw_colour_key(const PanelContext& context, const Snapshot& shown);

@@ -1,8 +1,8 @@
 // The replay scrubber's memory: the window's most recent snapshots, oldest dropped first, held
-// within a fixed byte budget (64 MiB by default: about 1,300 snapshots of the 844-particle
-// bed, about 6 s of simulated time at one snapshot per 5 ms). A recorded snapshot keeps what the
-// 3D view draws (particles, mesh, apertures, the newest sample); its curve and cycle list are
-// left out, since the plots hold those for the whole run.
+// within a fixed byte budget (64 MiB by default: a snapshot of the 844-particle bed takes about
+// 33 KB, so some 2,000 snapshots, 10 s of simulated time at one per 5 ms). A recorded snapshot
+// keeps what the 3D view draws (particles, mesh, apertures, the newest sample); its curve and
+// cycle list are left out, since the plots hold those for the whole run.
 #pragma once
 #include <cstddef>
 #include <cstdint>
