@@ -17,19 +17,12 @@ target_link_libraries(gui_handoff_stress PRIVATE sievelab_gui_sim GTest::gtest G
 add_test(NAME gui_handoff_stress COMMAND gui_handoff_stress)
 set_tests_properties(gui_handoff_stress PROPERTIES LABELS tsan TIMEOUT 600)
 
-add_executable(gui_window_test window_screenshot_test.cpp)
+add_executable(gui_window_test window_screenshot_test.cpp window_features_test.cpp)
 target_link_libraries(gui_window_test PRIVATE sievelab_gui_view GTest::gtest GTest::gtest_main)
 target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
                                                    SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_test(NAME gui_window COMMAND gui_window_test)
-set_tests_properties(gui_window PROPERTIES LABELS gui TIMEOUT 900
+add_test(NAME gui_window COMMAND gui_window_test --gtest_filter=GuiWindow.*)
+add_test(NAME gui_window_features COMMAND gui_window_test --gtest_filter=GuiWindowKeys.*:GuiWindowLayout.*:GuiWindowDrop.*)
+set_tests_properties(gui_window gui_window_features PROPERTIES LABELS gui TIMEOUT 900
                      ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
 
-# The window's keys, plots, layout and drag-and-drop, under Xvfb (window_features_test.cpp).
-add_executable(gui_window_features_test window_features_test.cpp)
-target_link_libraries(gui_window_features_test PRIVATE sievelab_gui_view GTest::gtest GTest::gtest_main)
-target_compile_definitions(gui_window_features_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
-                                                            SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_test(NAME gui_window_features COMMAND gui_window_features_test)
-set_tests_properties(gui_window_features PROPERTIES LABELS gui TIMEOUT 900
-                     ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
