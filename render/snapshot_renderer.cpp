@@ -10,6 +10,7 @@
 #include "render/gl_api.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/offscreen_target.hpp"
+#include "render/particle_filter.hpp"
 #include "render/shader_program.hpp"
 #include "render/sieve_model.hpp"
 #include "render/sphere_batch.hpp"
@@ -92,18 +93,12 @@ void SnapshotRenderer::Impl::update_particles(const Snapshot& s, const RenderOpt
   if (o.colour_by == ColourBy::height && height_max <= 0) {
     for (std::size_t i = 0; i < n; ++i) height_max = std::max(height_max, s.z_m[i] - mesh_top_m);
   }
-  std::vector<std::uint32_t> plugging;
-  if (o.highlight_plugging)
-    for (const ApertureState& a : s.apertures)
-      if (a.blocked) plugging.push_back(a.particle_id);
-  std::sort(plugging.begin(), plugging.end());
   staging.clear();
-  for (std::size_t i = 0; i < n && o.show_particles; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f centre(s.x_m[i], s.y_m[i], s.z_m[i]);
     // The side cut drops the spheres whose centre lies on the cut-away side.
     if (camera.clip_plane_world.dot(centre.homogeneous()) < 0) continue;
-    const bool is_small = i < s.size_class.size() && s.size_class[i] == SizeClass::small;
-    if (!(is_small ? o.show_small : o.show_large) || !(s.y_m[i] <= o.cut_y_max_m)) continue;
+    if (!particle_drawn(s, o, i)) continue;
     Eigen::Vector3f colour;
     switch (o.colour_by) {
       case ColourBy::size_class: {
@@ -118,8 +113,7 @@ void SnapshotRenderer::Impl::update_particles(const Snapshot& s, const RenderOpt
         colour = sequential_colour(height_max > 0 ? (s.z_m[i] - mesh_top_m) / height_max : 0);
         break;
     }
-    if (!plugging.empty() && i < s.id.size() && std::binary_search(plugging.begin(), plugging.end(), s.id[i]))
-      colour = o.palette.blocked_aperture;
+    if (o.highlight_plugging && particle_plugs(s, i)) colour = o.palette.blocked_aperture;
     staging.push_back({Eigen::Vector4f(centre.x(), centre.y(), centre.z(), s.radius_m[i]), colour});
   }
   particles.upload(staging);
