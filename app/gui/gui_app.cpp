@@ -294,6 +294,24 @@ bool run_frame(GuiSession& g) {
 }
 
 
+// The run's end: the simulation thread joined, its summary printed, GL objects and ImGui gone
+// (with the context still current).
+void shut_down(GuiSession& g) {
+  // Simulation::settle cannot be interrupted: hide the window rather than leave it frozen
+  // while the thread finishes one.
+  glfwHideWindow(g.window);
+  const RunPhase phase = g.sim.latest().status.phase;
+  if (phase == RunPhase::settling || phase == RunPhase::building)
+    std::fprintf(stderr, "sievelab-gui: waiting for the bed to finish settling...\n");
+  if (g.recorder.recording()) note(g, "recorded " + std::to_string(g.recorder.stop()) + " frames to " + g.recorder.target(), false);
+  g.sim.stop();
+  g.sim.acquire();
+  print_summary(g.sim.latest(), g.ui_fps);
+  g.view_fb.reset();
+  g.renderer.reset();
+  stop_imgui();
+}
+
 }  // namespace
 
 int run_gui(const GuiOptions& o) {
@@ -342,18 +360,7 @@ int run_gui(const GuiOptions& o) {
 
   while (!glfwWindowShouldClose(window)) run_frame(g);
 
-  // Simulation::settle cannot be interrupted: hide the window rather than leave it frozen
-  // while the thread finishes one.
-  glfwHideWindow(window);
-  if (sim.latest().status.phase == RunPhase::settling || sim.latest().status.phase == RunPhase::building)
-    std::fprintf(stderr, "sievelab-gui: waiting for the bed to finish settling...\n");
-  if (g.recorder.recording()) note(g, "recorded " + std::to_string(g.recorder.stop()) + " frames to " + g.recorder.target(), false);
-  sim.stop();
-  sim.acquire();
-  print_summary(sim.latest(), g.ui_fps);
-  g.view_fb.reset();  // GL objects go with the context still current
-  g.renderer.reset();
-  stop_imgui();
+  shut_down(g);
   glfwDestroyWindow(window);
   glfwTerminate();
   return g.status;
