@@ -118,20 +118,15 @@ void draw_help_overlay(WindowState& window, const WindowLayout& layout) {
   ImGui::Begin("Help", &window.show_help, (kOverlay & ~ImGuiWindowFlags_NoDecoration) | ImGuiWindowFlags_NoCollapse |
                                              ImGuiWindowFlags_NoResize);
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-    for (const KeyBinding& b : key_bindings()) {
+    const auto row = [](const char* what_to_do, const char* what_it_does) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(b.keys);
+      ImGui::TextUnformatted(what_to_do);
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(b.what);
-    }
-    for (const MouseBinding& m : mouse_bindings()) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(m.gesture);
-      ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(m.what);
-    }
+      ImGui::TextUnformatted(what_it_does);
+    };
+    for (const KeyBinding& b : key_bindings()) row(b.keys, b.what);
+    for (const MouseBinding& m : mouse_bindings()) row(m.gesture, m.what);
     ImGui::EndTable();
   }
   ImGui::End();
