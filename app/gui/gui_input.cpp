@@ -62,6 +62,7 @@ void load_requested(GuiSession& g, const std::string& path) {
     g.panels.message_is_error = false;
     std::printf("sievelab-gui: loaded %s\n", path.c_str());
   } catch (const std::exception& e) {
+    ++g.load_failures;
     g.panels.message = e.what();
     g.panels.message_is_error = true;
     std::fprintf(stderr, "sievelab-gui: %s\n", e.what());

@@ -79,6 +79,11 @@ void scripted_frame(GuiSession& g, int fb_w, int fb_h) {
     const char* paths[] = {o.drop.c_str()};
     deliver_drop(g.window, 1, paths);  // what GLFW calls when a file is dropped on the window
   }
+  if (sc.dropped && g.load_failures > 0 && !glfwWindowShouldClose(g.window)) {
+    g.status = 2;  // the dropped file was refused (the reason is printed): bad input
+    glfwSetWindowShouldClose(g.window, GLFW_TRUE);
+    return;
+  }
   steer_run(g, frame);
   // A few frames after the run is there, so that the panels and the bed show its end; then
   // the keys, one a frame; then (the bed drawn up to date) the screenshot.

@@ -57,6 +57,7 @@ struct GuiSession {
   UiTimes times;
   double ui_fps = 0;
   ScriptState script;
+  int load_failures = 0;  // scene files refused (dropped, recent, typed)
   int status = 0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_frame = start;

@@ -7,7 +7,10 @@
 //   - a live change of F and A is a vertical line across both plots, and the legend has an
 //     entry in each segment's colour;
 //   - at 1024x768 and 1366x768 no text runs into a panel's edge (ImGui clips text there);
-//   - a scene file dropped on the window is loaded, run, and joins the recent files.
+//   - a scene file dropped on the window is loaded, run, and joins the recent files; one that
+//     is refused is reported, and the scripted run exits 2.
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -169,6 +172,20 @@ TEST(GuiWindowDrop, ADroppedSceneFileIsLoadedAndRemembered) {
   const std::string recent = file_bytes(dir / "sievelab" / "recent-scenes.txt");
   EXPECT_EQ(recent, fs::absolute(scene).lexically_normal().string() + "\n");
   expect_no_text_at_panel_edges(read(png), compute_window_layout(1366, 768), "1366x768");
+}
+
+// A dropped file that is not a valid scene: the reason, naming the file and the key, and the
+// scripted run ends with the bad-input status (2) instead of waiting for a run that never comes.
+TEST(GuiWindowDrop, ARefusedDroppedFileIsReportedWithStatus2) {
+  if (!have_display()) GTEST_SKIP() << "neither a DISPLAY nor xvfb-run";
+  const fs::path dir = kOut / "drop_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << "name = \"bad\"\n[mesh]\nkind = \"sieve\"\n";
+  const WindowRun run = run_window(dir, std::string(kSmallBed) + " --run-for 0.05 --drop bad.toml");
+  ASSERT_TRUE(WIFEXITED(run.status)) << run.output;
+  EXPECT_EQ(WEXITSTATUS(run.status), 2) << run.output;
+  EXPECT_NE(run.output.find("bad.toml:3: mesh.kind"), std::string::npos) << run.output;
 }
 
 }  // namespace
