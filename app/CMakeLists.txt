@@ -29,6 +29,7 @@ add_library(sievelab_app_lib STATIC
   outputs/summary_json.cpp
   outputs/progress.cpp
   outputs/frame_hook.cpp
+  outputs/written_files.cpp
   outputs/vtk_geometry.cpp
   outputs/vtk_writer.cpp
   # the settled-bed cache

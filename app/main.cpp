@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
                                                                   "(default: output.every_s)");
   pictures->add_option("--size", run.frames.size, "frame size WIDTHxHEIGHT in pixels")->default_val("1280x720");
   pictures->add_option("--view", run.frames.view, "camera: oblique, top or side")->default_val("oblique");
+  pictures->add_option("--colour,--color", run.frames.colour, "particle colours: size, speed or height")
+      ->default_val("size");
+  pictures->add_flag("!--no-stamp", run.frames.stamp, "frames without the stamp (t, F, A, mesh)");
+  pictures->add_flag("!--no-key", run.frames.key, "frames without the key of their colours");
   pictures->add_option("--video", run.frames.video_file, "also encode the frames into this mp4 (needs ffmpeg; "
                                                          "frames default to OUT/frames)");
   auto* stop_go = run_cmd->add_option_group("resume", "stop and continue a run (OUT/state.bin, written at the end, "
@@ -79,7 +83,8 @@ int main(int argc, char** argv) {
                                                           "wall time (converge.csv, converge.png) in --out");
   add_scene_arguments(*converge_cmd, converge.scene, converge.sets);
   converge_cmd->add_option("--dt", converge.dts_s, "time steps, s (default: critical x 1, 1/2, 1/4, 1/8)")->delimiter(',');
-  converge_cmd->add_option("--seeds", converge.seeds, "seeds per time step (screening scenes)")->default_val(3);
+  converge_cmd->add_option("--seeds", converge.seeds, "seeds per time step (screening scenes)")
+      ->default_val(kDefaultSeeds);
   converge_cmd->add_option("--skin", converge.skins, "neighbour skins / smallest radius (default: the engine's)")
       ->delimiter(',');
   converge_cmd->add_option("--threads", converge.threads, "threads of the force loop (0: all cores)")->default_val(0);
@@ -103,7 +108,7 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep_cmd->add_option("--seeds", sweep.seeds, "seeds per point: particles.seed, +1, ...")->default_val(1);
+  sweep_cmd->add_option("--seeds", sweep.seeds, "seeds per point: particles.seed, +1, ...")->default_val(kDefaultSeeds);
   sweep_cmd->add_option("-j,--jobs", sweep.parallel, "runs at once (each on one thread)")->default_val(1);
   sweep_cmd->add_option("--out", sweep.out_dir, "the sweep's folder");
   sweep_cmd->add_option("--aggregate", sweep.aggregate_dir, "only (re)write DIR/aggregate.csv of a sweep whose runs "
@@ -119,7 +124,9 @@ int main(int argc, char** argv) {
   report_cmd->add_option("source", report.source, "a sweep folder, a figure (fig6, fig7, ...) or a preset/scene")
       ->required();
   report_cmd->add_option("--out", report.out_dir, "the report's folder")->required();
-  report_cmd->add_option("--seeds", report.seeds, "seeds per preset (figure or preset)")->default_val(3);
+  report_cmd->add_option("--seeds", report.seeds, "seeds per preset (figure or preset)")->default_val(kDefaultSeeds);
+  report_cmd->add_flag("!--no-stamp", report.stamp, "frames without the stamp (t, F, A, mesh)");
+  report_cmd->add_flag("!--no-key", report.key, "frames without the key of their colours");
   report_cmd->add_option("-j,--jobs", report.parallel, "runs at once")->default_val(1);
   report_cmd->add_option("--set", report.sets, "override a scene key of every run (figure or preset)")
       ->type_name("KEY=VALUE")
@@ -155,6 +162,8 @@ int main(int argc, char** argv) {
   }
 
   if (run_cmd->parsed()) {
+    for (const char* flag : {"--frame-every", "--size", "--view", "--colour", "--no-stamp", "--no-key"})
+      if (run_cmd->count(flag) > 0) run.frames.flags_given.push_back(flag);
     if (!no_bed_cache) run.bed_cache_dir = default_bed_cache_dir().string();
     return run_command(run);
   }

@@ -17,14 +17,17 @@ add_library(sievelab_render STATIC ${SIEVELAB_RENDER_SOURCES} ${SIEVELAB_EMBEDDE
 target_link_libraries(sievelab_render PUBLIC sievelab_core)
 target_include_directories(sievelab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(sievelab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+# OSMesa and EGL are opened with dlopen when the first context is made
+# (render/shared_library.hpp): only their headers are needed at build time.
 if(OSMESA_FOUND)
-  target_link_libraries(sievelab_render PRIVATE PkgConfig::OSMESA)
+  target_include_directories(sievelab_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_OSMESA=1)
 endif()
 if(EGL_FOUND)
-  target_link_libraries(sievelab_render PRIVATE PkgConfig::EGL)
+  target_include_directories(sievelab_render SYSTEM PRIVATE ${EGL_INCLUDE_DIRS})
   target_compile_definitions(sievelab_render PRIVATE SIEVELAB_HAVE_EGL=1)
 endif()
+target_link_libraries(sievelab_render PRIVATE ${CMAKE_DL_LIBS})
 
 # zlib, when present, compresses the PNGs three times faster than stb's own deflate.
 find_package(ZLIB)

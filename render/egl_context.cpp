@@ -10,10 +10,39 @@
 
 #include <cstring>
 
+#include "render/shared_library.hpp"
+
 namespace sievelab {
 namespace {
 
-GlProc egl_get_proc(const char* name) { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
+// The entry points of libEGL, opened on first use (render/shared_library.hpp says why).
+#define SIEVELAB_EGL_FUNCTIONS(X) \
+  X(GetProcAddress) X(QueryString) X(Initialize) X(BindAPI) X(CreateContext) X(DestroyContext) X(MakeCurrent) \
+  X(GetCurrentContext)
+
+struct EglApi {
+#define SIEVELAB_EGL_POINTER(name) decltype(&egl##name) name = nullptr;
+  SIEVELAB_EGL_FUNCTIONS(SIEVELAB_EGL_POINTER)
+#undef SIEVELAB_EGL_POINTER
+  std::string error;  // why the library or an entry point is missing
+};
+
+const EglApi& egl() {
+  static const EglApi api = [] {
+    EglApi a;
+    void* library = open_shared_library({"libEGL.so.1", "libEGL.so"}, &a.error);
+    if (!library) return a;
+#define SIEVELAB_EGL_LOAD(name)                                                            \
+  a.name = library_function<decltype(a.name)>(library, "egl" #name);                      \
+  if (!a.name && a.error.empty()) a.error = "libEGL lacks egl" #name;
+    SIEVELAB_EGL_FUNCTIONS(SIEVELAB_EGL_LOAD)
+#undef SIEVELAB_EGL_LOAD
+    return a;
+  }();
+  return api;
+}
+
+GlProc egl_get_proc(const char* name) { return reinterpret_cast<GlProc>(egl().GetProcAddress(name)); }
 
 bool has_extension(const char* list, const char* name) {
   if (!list) return false;
@@ -28,8 +57,8 @@ class EglContext final : public GlContext {
  public:
   EglContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
   ~EglContext() override {
-    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display_, context_);
+    if (egl().GetCurrentContext() == context_) egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    egl().DestroyContext(display_, context_);
     // The display is shared by every context of the process (EGL reference-counts nothing),
     // so it is not terminated here.
   }
@@ -37,7 +66,7 @@ class EglContext final : public GlContext {
   EglContext& operator=(const EglContext&) = delete;
 
   bool make_current() override {
-    return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
+    return egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
   }
   GlGetProcAddress proc_address_function() const override { return &egl_get_proc; }
   std::string kind() const override { return "EGL surfaceless"; }
@@ -55,32 +84,36 @@ bool fail(std::string* error, const char* why) {
 }  // namespace
 
 std::unique_ptr<GlContext> create_egl_surfaceless_context(std::string* error) {
-  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!egl().error.empty()) {
+    fail(error, ("EGL: " + egl().error).c_str());
+    return nullptr;
+  }
+  const char* client = egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_MESA_platform_surfaceless")) {
     fail(error, "EGL has no EGL_MESA_platform_surfaceless");
     return nullptr;
   }
-  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl().GetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_display) {
     fail(error, "EGL has no eglGetPlatformDisplayEXT");
     return nullptr;
   }
   EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   EGLint major = 0, minor = 0;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+  if (display == EGL_NO_DISPLAY || !egl().Initialize(display, &major, &minor)) {
     fail(error, "eglInitialize failed on the surfaceless platform");
     return nullptr;
   }
-  const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
+  const char* extensions = egl().QueryString(display, EGL_EXTENSIONS);
   if (!has_extension(extensions, "EGL_KHR_surfaceless_context") ||
-      !has_extension(extensions, "EGL_KHR_no_config_context") || !eglBindAPI(EGL_OPENGL_API)) {
+      !has_extension(extensions, "EGL_KHR_no_config_context") || !egl().BindAPI(EGL_OPENGL_API)) {
     fail(error, "EGL display lacks surfaceless / configless desktop-GL contexts");
     return nullptr;
   }
   const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                EGL_NONE};
-  EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+  EGLContext context = egl().CreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
     fail(error, "EGL refused an OpenGL 3.3 core context");
     return nullptr;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "core/sim/snapshot.hpp"
+#include "render/plot_renderer.hpp"
 #include "render/snapshot_renderer.hpp"
 
 namespace sievelab {
@@ -77,6 +78,10 @@ std::unique_ptr<FrameWriter> FrameWriter::open(const FrameSettings& settings, st
   if (!w->context_) return nullptr;
   w->renderer_ = SnapshotRenderer::create(error);
   if (!w->renderer_) return nullptr;
+  if (settings.annotation.any()) {
+    w->plots_ = PlotRenderer::create(error);
+    if (!w->plots_) return nullptr;
+  }
   if (!settings.video_path.empty()) {
     std::signal(SIGPIPE, SIG_IGN);
     // Raw RGBA frames on stdin; yuv420p (what players expect) needs even sizes, hence the pad.
@@ -96,6 +101,15 @@ std::unique_ptr<FrameWriter> FrameWriter::open(const FrameSettings& settings, st
 
 FrameWriter::~FrameWriter() { finish(); }
 
+void FrameWriter::release_context() {
+  if (!context_) return;
+  // GL objects go with their context current, then the context (and llvmpipe's memory).
+  context_->make_current();
+  renderer_.reset();
+  plots_.reset();
+  context_.reset();
+}
+
 bool FrameWriter::due(double t_s) const {
   // A millionth of the interval absorbs the rounding of t = n dt.
   return frames_written_ == 0 || t_s >= next_due_s_ - 1e-6 * settings_.every_s;
@@ -108,13 +122,16 @@ std::string FrameWriter::frame_path(int index) const {
 }
 
 bool FrameWriter::write(const Snapshot& snapshot, std::string* error) {
-  if (!context_->make_current()) return set_error(error, "frames: cannot make the GL context current");
+  if (!context_ || !context_->make_current()) return set_error(error, "frames: no GL context (finished?)");
   RenderOptions options;
   options.view = settings_.view;
   options.colour_by = settings_.colour_by;
   options.samples = settings_.samples;
   RgbaImage image;
-  if (!renderer_->render(snapshot, options, settings_.width_px, settings_.height_px, image, error)) return false;
+  const bool drawn = plots_ ? render_annotated_frame(*renderer_, *plots_, snapshot, options, settings_.annotation,
+                                                     settings_.width_px, settings_.height_px, image, error)
+                            : renderer_->render(snapshot, options, settings_.width_px, settings_.height_px, image, error);
+  if (!drawn) return false;
   if (!write_png(image, frame_path(frames_written_), error)) return false;
   if (video_ && std::fwrite(image.pixels.data(), 1, image.pixels.size(), video_) != image.pixels.size()) {
     return set_error(error, "frames: ffmpeg stopped taking frames");
@@ -127,6 +144,7 @@ bool FrameWriter::write(const Snapshot& snapshot, std::string* error) {
 }
 
 bool FrameWriter::finish(std::string* error) {
+  release_context();
   if (!video_) return true;
   const int status = ::pclose(video_);
   video_ = nullptr;

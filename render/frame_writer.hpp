@@ -25,12 +25,14 @@
 
 #include "render/camera.hpp"
 #include "render/colour_map.hpp"
+#include "render/frame_annotation.hpp"
 #include "render/gl_context.hpp"
 
 namespace sievelab {
 
 struct Snapshot;
 class SnapshotRenderer;
+class PlotRenderer;
 
 struct FrameSettings {
   std::string directory;              // created when missing
@@ -42,6 +44,7 @@ struct FrameSettings {
   std::string video_path;             // non-empty: also encode an H.264 mp4 through ffmpeg
   double video_fps = 25;
   OffscreenBackend backend = OffscreenBackend::automatic;
+  FrameAnnotation annotation;         // the stamp and key over each frame (render/frame_annotation.hpp)
 };
 
 // "WxH" with both in 1..16384, e.g. "1280x720".
@@ -60,7 +63,8 @@ class FrameWriter {
   bool due(double t_s) const;
   // Renders the snapshot, writes the next numbered PNG, feeds the video; schedules the next.
   bool write(const Snapshot& snapshot, std::string* error = nullptr);
-  // Closes the video pipe and waits for ffmpeg; false when it failed. Idempotent.
+  // Closes the video pipe and waits for ffmpeg, and releases the GL context (write() fails
+  // afterwards); false when ffmpeg failed. Idempotent.
   bool finish(std::string* error = nullptr);
 
   int frames_written() const { return frames_written_; }
@@ -69,9 +73,11 @@ class FrameWriter {
 
  private:
   FrameWriter() = default;
+  void release_context();
   FrameSettings settings_;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<SnapshotRenderer> renderer_;
+  std::unique_ptr<PlotRenderer> plots_;  // draws the stamp and key
   std::FILE* video_ = nullptr;
   int frames_written_ = 0;
   double next_due_s_ = 0;

@@ -35,6 +35,10 @@ PlotColour series_colour(int k) {
   return colours[((k % n) + n) % n];
 }
 
+void end_time_axis_at(PlotSpec& spec, double end_s) {
+  if (end_s > 0) spec.x = {false, 0.0, end_s};
+}
+
 PlotSpec residue_time_plot(const std::vector<RunCurve>& runs, const std::string& title) {
   PlotSpec spec = time_plot(runs, title, "residue R (-)", [](const Sample& s) { return s.residue; });
   spec.y = {false, 0.0, 1.0};

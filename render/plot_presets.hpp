@@ -24,6 +24,10 @@ PlotSpec blocking_time_plot(const std::vector<RunCurve>& runs, const std::string
 PlotSpec relative_velocity_plot(const std::vector<RunCurve>& runs,
                                 const std::string& title = "Relative velocity, large - small");
 
+// The time axis from 0 to the run's end (end_s > 0), not widened to a round tick: a curve that
+// stops short of the right edge then means the run stopped early.
+void end_time_axis_at(PlotSpec& spec, double end_s);
+
 // Distinct colours for run k (Okabe & Ito's colour-blind-safe set, cycled).
 PlotColour series_colour(int k);
 

@@ -184,11 +184,20 @@ bool PlotRenderer::render(const PlotSpec& spec, int width_px, int height_px, Rgb
 
 bool write_plot_png(const PlotSpec& spec, int width_px, int height_px, const std::string& path, std::string* error,
                     const PlotStyle& style) {
+  return write_plot_pngs({PlotFile{spec, path}}, width_px, height_px, error, style);
+}
+
+bool write_plot_pngs(const std::vector<PlotFile>& files, int width_px, int height_px, std::string* error,
+                     const PlotStyle& style) {
   std::unique_ptr<GlContext> context = create_offscreen_context(OffscreenBackend::automatic, error);
   if (!context) return false;
   std::unique_ptr<PlotRenderer> plots = PlotRenderer::create(error);
+  if (!plots) return false;
   RgbaImage image;
-  return plots && plots->render(spec, width_px, height_px, image, style, error) && write_png(image, path, error);
+  for (const PlotFile& f : files)
+    if (!plots->render(f.spec, width_px, height_px, image, style, error) || !write_png(image, f.path, error)) return false;
+  plots.reset();  // its GL objects go while the context is still current
+  return true;
 }
 
 }  // namespace sievelab

@@ -45,4 +45,13 @@ class PlotRenderer {
 bool write_plot_png(const PlotSpec& spec, int width_px, int height_px, const std::string& path,
                     std::string* error = nullptr, const PlotStyle& style = {});
 
+// Several plots of one size through one context (made for them and gone afterwards), in order;
+// stops at the first that fails.
+struct PlotFile {
+  PlotSpec spec;
+  std::string path;
+};
+bool write_plot_pngs(const std::vector<PlotFile>& plots, int width_px, int height_px, std::string* error = nullptr,
+                     const PlotStyle& style = {});
+
 }  // namespace sievelab

@@ -1,12 +1,14 @@
 #include "render/snapshot_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "core/sim/snapshot.hpp"
+#include "render/aperture_marks.hpp"
 #include "render/gl_api.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/offscreen_target.hpp"
@@ -40,19 +42,58 @@ Eigen::Vector4f plane_in_view(const Camera& camera) {
   return camera.view.inverse().transpose() * camera.clip_plane_world;
 }
 
+// Heights count from the mesh top (the mid-plane for mesh kind none, whose top is -inf).
+float mesh_top_world_m(const Snapshot& s) {
+  return static_cast<float>((std::isfinite(s.mesh.top_z_m) ? s.mesh.top_z_m : 0.0) + s.mesh_z_m);
+}
+
+// The dwell map's colours come in this many steps (one draw call each).
+constexpr int kDwellSteps = 12;
+
 }  // namespace
+
+FrameScales SnapshotRenderer::scales_for(const Snapshot& s, const RenderOptions& o) {
+  FrameScales scales;
+  const std::size_t n = std::min({s.x_m.size(), s.y_m.size(), s.z_m.size(), s.radius_m.size()});
+  if (o.colour_by == ColourBy::speed) {
+    scales.particle_max = o.speed_max_mps;
+    if (scales.particle_max <= 0)
+      for (std::size_t i = 0; i < std::min(n, s.speed_mps.size()); ++i)
+        scales.particle_max = std::max(scales.particle_max, s.speed_mps[i]);
+  } else if (o.colour_by == ColourBy::height) {
+    scales.particle_max = o.height_max_m;
+    const float top = mesh_top_world_m(s);
+    if (scales.particle_max <= 0)
+      for (std::size_t i = 0; i < n; ++i) scales.particle_max = std::max(scales.particle_max, s.z_m[i] - top);
+  }
+  if (o.view == ViewPreset::top && !o.camera && o.dwell_colours_in_top_view) {
+    float longest = 0;
+    for (const ApertureState& a : s.apertures)
+      if (a.blocked) longest = std::max(longest, static_cast<float>(a.dwell_s));
+    scales.dwell_map = longest > 0;
+    scales.dwell_max_s = o.dwell_max_s > 0 ? o.dwell_max_s : longest;
+  }
+  return scales;
+}
 
 struct SnapshotRenderer::Impl {
   ShaderProgram sphere_program, surface_program;
   SphereBatch particles, beads;
-  GpuMesh sieve, column, highlights;
+  GpuMesh sieve, column;
+  // The blocked apertures' marks, one mesh per colour (one: red; the dwell map: kDwellSteps).
+  std::array<GpuMesh, kDwellSteps> highlights;
+  std::array<Eigen::Vector4f, kDwellSteps> highlight_colours;
+  int highlight_groups = 0;
   OffscreenTarget target;
   // What the static buffers were built for.
   bool have_sieve = false;
   MeshGeometry sieve_geometry;
   double sieve_clip_m = 0, column_radius_m = 0, column_height_m = 0;
   std::vector<SphereInstance> staging;
-  TriangleMesh highlight_staging;
+  std::array<TriangleMesh, kDwellSteps> highlight_staging;
+
+  void update_highlights(const Snapshot& s, const RenderOptions& o, const FrameScales& scales);
+  void draw_highlights(const Camera& camera, const Eigen::Matrix4f& model, float alpha) const;
 
   void update_static(const Snapshot& s);
   void update_particles(const Snapshot& s, const RenderOptions& o, const Camera& camera);
@@ -83,15 +124,9 @@ void SnapshotRenderer::Impl::update_static(const Snapshot& s) {
 
 void SnapshotRenderer::Impl::update_particles(const Snapshot& s, const RenderOptions& o, const Camera& camera) {
   const std::size_t n = std::min({s.x_m.size(), s.y_m.size(), s.z_m.size(), s.radius_m.size()});
-  // Heights count from the mesh top (the mid-plane for mesh kind none, whose top is -inf).
-  const float mesh_top_m = static_cast<float>((std::isfinite(s.mesh.top_z_m) ? s.mesh.top_z_m : 0.0) + s.mesh_z_m);
-  float speed_max = o.speed_max_mps, height_max = o.height_max_m;
-  if (o.colour_by == ColourBy::speed && speed_max <= 0) {
-    for (std::size_t i = 0; i < std::min(n, s.speed_mps.size()); ++i) speed_max = std::max(speed_max, s.speed_mps[i]);
-  }
-  if (o.colour_by == ColourBy::height && height_max <= 0) {
-    for (std::size_t i = 0; i < n; ++i) height_max = std::max(height_max, s.z_m[i] - mesh_top_m);
-  }
+  const float mesh_top_m = mesh_top_world_m(s);
+  const float scale_max = scales_for(s, o).particle_max;
+  const float speed_max = scale_max, height_max = scale_max;
   staging.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f centre(s.x_m[i], s.y_m[i], s.z_m[i]);
@@ -114,6 +149,38 @@ void SnapshotRenderer::Impl::update_particles(const Snapshot& s, const RenderOpt
     staging.push_back({Eigen::Vector4f(centre.x(), centre.y(), centre.z(), s.radius_m[i]), colour});
   }
   particles.upload(staging);
+}
+
+void SnapshotRenderer::Impl::update_highlights(const Snapshot& s, const RenderOptions& o, const FrameScales& scales) {
+  highlight_groups = scales.dwell_map ? kDwellSteps : 1;
+  for (int g = 0; g < highlight_groups; ++g) {
+    highlight_staging[g] = {};
+    const Eigen::Vector3f c =
+        scales.dwell_map ? sequential_colour((g + 0.5f) / kDwellSteps) : o.palette.blocked_aperture;
+    highlight_colours[g] = Eigen::Vector4f(c.x(), c.y(), c.z(), 1);
+  }
+  const float side = static_cast<float>(s.mesh.aperture_m);
+  const auto [z0, z1] = aperture_mark_span_m(s.mesh);
+  const float radius = static_cast<float>(mesh_clip_radius_m(s));
+  for (const ApertureState& a : s.apertures) {
+    if (!a.blocked) continue;
+    int g = 0;
+    if (scales.dwell_map) {
+      const float t = scales.dwell_max_s > 0 ? static_cast<float>(a.dwell_s) / scales.dwell_max_s : 0;
+      g = std::clamp(static_cast<int>(t * kDwellSteps), 0, kDwellSteps - 1);
+    }
+    append_prism(highlight_staging[g], square_in_disc(a.centre_x_m, a.centre_y_m, side, radius), z0, z1);
+  }
+  for (int g = 0; g < highlight_groups; ++g) highlights[g].upload(highlight_staging[g], GL_STREAM_DRAW);
+}
+
+void SnapshotRenderer::Impl::draw_highlights(const Camera& camera, const Eigen::Matrix4f& model, float alpha) const {
+  for (int g = 0; g < highlight_groups; ++g) {
+    if (highlights[g].empty()) continue;
+    Eigen::Vector4f colour = highlight_colours[g];
+    colour.w() = alpha;
+    draw_surface(highlights[g], camera, model, colour, false);
+  }
 }
 
 void SnapshotRenderer::Impl::set_camera(const ShaderProgram& p, const Camera& camera) const {
@@ -163,8 +230,6 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   Eigen::Affine3f displacement(Eigen::Translation3f(0, 0, static_cast<float>(s.mesh_z_m)));
   const Eigen::Matrix4f model = displacement.matrix();
   const Eigen::Vector4f mesh_colour(o.palette.mesh.x(), o.palette.mesh.y(), o.palette.mesh.z(), 1);
-  const Eigen::Vector4f blocked(o.palette.blocked_aperture.x(), o.palette.blocked_aperture.y(),
-                                o.palette.blocked_aperture.z(), 1);
 
   gl::Viewport(0, 0, width_px, height_px);
   gl::ClearColor(o.palette.background.x(), o.palette.background.y(), o.palette.background.z(), 1);
@@ -185,14 +250,9 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   m.sphere_program.set("u_uniform_colour", Eigen::Vector4f::Zero().eval());
   m.particles.draw();
 
-  // Blocked apertures: squares filling the clear opening at the mesh mid-plane.
-  m.highlight_staging = {};
-  const float side = static_cast<float>(s.mesh.aperture_m);
-  for (const ApertureState& a : s.apertures) {
-    if (a.blocked) append_square(m.highlight_staging, a.centre_x_m, a.centre_y_m, 0, side);
-  }
-  m.highlights.upload(m.highlight_staging, GL_STREAM_DRAW);
-  m.draw_surface(m.highlights, camera, model, blocked, false);
+  // Blocked apertures: prisms filling the clear opening through the sieve.
+  m.update_highlights(s, o, scales_for(s, o));
+  m.draw_highlights(camera, model, 1);
 
   // Translucent: the column wall, cut away towards the camera (only the far half, seen from
   // inside, is drawn), without writing depth so that it hides nothing behind it.
@@ -205,11 +265,11 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
     m.draw_surface(m.column, camera, model, o.palette.column, true);
     gl::Disable(GL_CULL_FACE);
   }
-  if (o.view == ViewPreset::top && !o.camera && o.blocked_overlay_in_top_view && !m.highlights.empty()) {
+  // Again over the bed (translucent, no depth test), where particles hide the openings.
+  const bool top = o.view == ViewPreset::top && !o.camera;
+  if (top ? o.blocked_overlay_in_top_view : o.blocked_overlay_in_bed_views) {
     gl::Disable(GL_DEPTH_TEST);
-    Eigen::Vector4f overlay = blocked;
-    overlay.w() = 0.6f;
-    m.draw_surface(m.highlights, camera, model, overlay, false);
+    m.draw_highlights(camera, model, top ? 0.6f : 0.45f);
     gl::Enable(GL_DEPTH_TEST);
   }
   gl::DepthMask(GL_TRUE);

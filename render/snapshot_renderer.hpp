@@ -24,6 +24,13 @@ namespace sievelab {
 
 struct Snapshot;
 
+// The colour scales a frame uses, for its key (render/frame_annotation.hpp).
+struct FrameScales {
+  float particle_max = 0;  // speed (m/s) or height above the mesh (m) at the top of the scale
+  bool dwell_map = false;  // blocked apertures coloured by dwell (else the palette's red)
+  float dwell_max_s = 0;
+};
+
 struct RenderOptions {
   ViewPreset view = ViewPreset::oblique;
   std::optional<Camera> camera;        // overrides the preset (a window's orbit camera)
@@ -34,6 +41,12 @@ struct RenderOptions {
   // In the top view, paint the blocked apertures again over the bed (translucent), so that
   // the blocking map reads even where the blocking particle hides its aperture.
   bool blocked_overlay_in_top_view = true;
+  // The same in the oblique and side views, where the bed lies over the mesh (fainter).
+  bool blocked_overlay_in_bed_views = true;
+  // In the top view, colour each blocked aperture by the dwell of its plug (viridis, 0 to
+  // dwell_max_s) instead of red, when some plug has a dwell (ApertureState::dwell_s).
+  bool dwell_colours_in_top_view = true;
+  float dwell_max_s = 0;               // top of the dwell scale; 0: the snapshot's longest
   int samples = 4;                     // multisampling of render() (0: none)
   Palette palette;
 };
@@ -49,6 +62,9 @@ class SnapshotRenderer {
 
   // The camera a frame of this size uses (options.camera, or the preset over the snapshot).
   static Camera camera_for(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px);
+
+  // The scales draw() uses for this snapshot and these options.
+  static FrameScales scales_for(const Snapshot& snapshot, const RenderOptions& options);
 
   // Clears and draws into the framebuffer bound now, in viewport (0, 0, width, height).
   void draw(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px);

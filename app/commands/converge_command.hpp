@@ -15,13 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "app/sweep/sweep_grid.hpp"
+
 namespace sievelab {
 
 struct ConvergeOptions {
   std::string scene;
   std::vector<std::string> sets;
   std::vector<double> dts_s;       // empty: critical x {1, 1/2, 1/4, 1/8}
-  int seeds = 3;                   // screening scenes: particles.seed, seed + 1, ...
+  int seeds = kDefaultSeeds;       // screening scenes: particles.seed, seed + 1, ...
   std::vector<double> skins;       // neighbour skin / smallest radius; empty: the engine's (0.4)
   int threads = 0;
   bool allow_unstable = false;     // run ladder steps above the critical one (they warn)

@@ -18,6 +18,7 @@
 #include "app/scene/scene_file.hpp"
 #include "app/outputs/summary_json.hpp"
 #include "app/outputs/vtk_writer.hpp"
+#include "app/outputs/written_files.hpp"
 #include "core/io/state_file.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/simulation.hpp"
@@ -268,7 +269,7 @@ int run_command(const RunOptions& options) {
   fill_from_simulation(summary, *sim);
   std::unique_ptr<VtkSeries> vtk;
   try {
-    frames = make_frame_sink(options.frames, loaded.scene.output.every_s, options.out_dir);
+    frames = make_frame_sink(options.frames, loaded.scene, options.out_dir);
   } catch (const UsageError& e) {  // e.g. no GL context could be made
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     return kExitBadInput;
@@ -326,26 +327,30 @@ int run_command(const RunOptions& options) {
     }
     if (vtk) summary.vtk_dumps = vtk->dumps();
     summary.energy = sim->energy();
+    const double end_t_s = sim->time_s();
     {
       char legend[160];
       std::snprintf(legend, sizeof legend, "%s, F = %g Hz, A = %g mm, seed %llu", loaded.scene.name.c_str(),
                     loaded.scene.vibration.frequency_hz, 1e3 * loaded.scene.vibration.amplitude_m,
                     static_cast<unsigned long long>(loaded.scene.particles.seed));
+      const std::vector<Sample> curve = sim->snapshot().curve;
+      sim.reset();  // the bed's memory goes before the plots load the GL stack (frame_hook.hpp)
       std::string plot_error;
-      if (!write_run_plots(*sim, dir.string(), legend, &plot_error) && !plot_error.empty())
+      if (!write_run_plots(curve, loaded.scene.time.duration_s, dir.string(), legend, &plot_error) &&
+          !plot_error.empty())
         progress.message("sievelab run: no plots: " + plot_error);
     }
     if (!complete) {
       summary.partial = true;
       summary.stopped = "interrupted";
-      progress.message("sievelab run: interrupted at t = " + short_number(sim->time_s()) +
+      progress.message("sievelab run: interrupted at t = " + short_number(end_t_s) +
                        " s; the outputs so far are in " + dir.string() + " (continue with --resume)");
       return finish(kExitInterrupted);
     }
   } catch (const StabilityError& e) {
     std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
     note_stop(summary, e);
-    summary.energy = sim->energy();  // may hold the NaN that stopped it (written as null)
+    if (sim) summary.energy = sim->energy();  // may hold the NaN that stopped it (written as null)
     return finish(kExitStability);
   } catch (const SceneError& e) {  // found only once the bed is built (settling)
     std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
@@ -372,7 +377,13 @@ int run_command(const RunOptions& options) {
       summary.warnings.push_back(balance.message);
     }
   }
-  return finish(kExitOk);
+  const int status = finish(kExitOk);
+  const fs::path frames_dir = frames ? options.frames.frames_dir.empty() ? dir / "frames" : fs::path(options.frames.frames_dir)
+                                     : fs::path();
+  for (const std::string& line : written_files_lines(dir, run_output_files(), {frames_dir, options.frames.video_file,
+                                                                             options.vtk_dir}))
+    progress.message("sievelab run: " + line);
+  return status;
 }
 
 }  // namespace sievelab

@@ -28,7 +28,7 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
   app.add_option("--speed-limit", out.speed_limit, "largest real-time factor (0: as fast as it goes)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--view", out.view, "camera: oblique (mouse orbit), top (blocking map) or side")->default_val(out.view);
-  app.add_option("--colour", out.colour, "particle colour: size, speed or height")->default_val(out.colour);
+  app.add_option("--colour,--color", out.colour, "particle colour: size, speed or height")->default_val(out.colour);
   app.add_option("--samples", out.samples, "multisampling of the 3D view (0: none, cheapest on llvmpipe)")
       ->check(CLI::Range(0, 16));
   app.add_option("--fps", out.fps, "frame cap of the window")->check(CLI::Range(1.0, 240.0));

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/model/scene.hpp"
+
 #if defined(SIEVELAB_HAVE_RENDER)
 #include "core/sim/simulation.hpp"
 #include "render/frame_writer.hpp"
@@ -43,12 +45,19 @@ class RenderedFrames : public FrameSink {
 }  // namespace
 
 void check_frame_options(const FrameOptions& options) {
-  if (!options.requested()) return;
+  if (!options.requested()) {
+    if (!options.flags_given.empty())
+      throw UsageError(options.flags_given.front() + " needs --frames DIR (or --video FILE): without them no "
+                       "frames are drawn");
+    return;
+  }
   int width = 0, height = 0;
   parse_size_flag(options.size, width, height);
   if (options.frame_every_s < 0) throw UsageError("--frame-every must be >= 0 s (0: output.every_s)");
   if (options.view != "oblique" && options.view != "top" && options.view != "side")
     throw UsageError("--view " + options.view + ": expected oblique, top or side");
+  if (options.colour != "size" && options.colour != "speed" && options.colour != "height")
+    throw UsageError("--colour " + options.colour + ": expected size, speed or height");
 #if !defined(SIEVELAB_HAVE_RENDER)
   throw UsageError(
       "--frames / --video need the off-screen renderer, which this build of sievelab does not have "
@@ -56,8 +65,7 @@ void check_frame_options(const FrameOptions& options) {
 #endif
 }
 
-std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
-                                           const std::string& out_dir) {
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir) {
   check_frame_options(options);
   if (!options.requested()) return nullptr;
 #if defined(SIEVELAB_HAVE_RENDER)
@@ -65,30 +73,38 @@ std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double d
   settings.directory =
       options.frames_dir.empty() ? (std::filesystem::path(out_dir) / "frames").string() : options.frames_dir;
   // Frames on the same grid as timeseries.csv unless asked otherwise.
-  settings.every_s = options.frame_every_s > 0 ? options.frame_every_s : default_every_s;
+  settings.every_s = options.frame_every_s > 0 ? options.frame_every_s : scene.output.every_s;
   parse_size_flag(options.size, settings.width_px, settings.height_px);
   parse_view_preset(options.view, settings.view);
+  parse_colour_by(options.colour, settings.colour_by);
+  settings.annotation.stamp = options.stamp;
+  settings.annotation.key = options.key;
+  settings.annotation.labels = {scene.vibration.frequency_hz, scene.vibration.amplitude_m, to_string(scene.mesh.kind)};
   settings.video_path = options.video_file;
   std::string error;
   auto writer = FrameWriter::open(settings, &error);
   if (!writer) throw UsageError("--frames: " + error);
   return std::make_unique<RenderedFrames>(std::move(writer));
 #else
-  (void)default_every_s;
+  (void)scene;
   (void)out_dir;
   return nullptr;  // not reached: check_frame_options refused
 #endif
 }
 
-bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error) {
+bool write_run_plots(const std::vector<Sample>& curve, double end_s, const std::string& dir, const std::string& legend,
+                     std::string* error) {
 #if defined(SIEVELAB_HAVE_RENDER)
-  const std::vector<RunCurve> runs{RunCurve{legend, sim.snapshot().curve, false}};
+  const std::vector<RunCurve> runs{RunCurve{legend, curve, false}};
   const std::filesystem::path d(dir);
-  return write_plot_png(residue_time_plot(runs), 900, 560, (d / "residue.png").string(), error) &&
-         write_plot_png(blocking_time_plot(runs), 900, 560, (d / "blocking.png").string(), error) &&
-         write_plot_png(relative_velocity_plot(runs), 900, 560, (d / "rel_velocity.png").string(), error);
+  std::vector<PlotFile> files{{residue_time_plot(runs), (d / "residue.png").string()},
+                              {blocking_time_plot(runs), (d / "blocking.png").string()},
+                              {relative_velocity_plot(runs), (d / "rel_velocity.png").string()}};
+  for (PlotFile& f : files) end_time_axis_at(f.spec, end_s);
+  return write_plot_pngs(files, 900, 560, error);
 #else
-  (void)sim;
+  (void)curve;
+  (void)end_s;
   (void)dir;
   (void)legend;
   if (error) *error = "this build has no renderer";

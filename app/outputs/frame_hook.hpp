@@ -5,10 +5,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sievelab {
 
 class Simulation;
+struct Sample;
+struct Scene;
 
 struct FrameOptions {
   std::string frames_dir;       // PNG frames, frame_000000.png ...; default with --video: OUT/frames
@@ -16,6 +19,12 @@ struct FrameOptions {
   std::string size = "1280x720";
   std::string view = "oblique";  // oblique | top | side (render/camera.hpp)
   std::string video_file;       // an mp4 encoded from the frames by ffmpeg
+  std::string colour = "size";  // --colour / --color: size | speed | height (render/colour_map.hpp)
+  bool stamp = true;            // t, F, A and the mesh at the top left (--no-stamp)
+  bool key = true;              // the colours' key at the bottom left (--no-key)
+  // The picture flags given on the command line (as typed: "--frame-every"); without --frames
+  // or --video each is an error naming what is missing, not silently ignored.
+  std::vector<std::string> flags_given;
   bool requested() const { return !frames_dir.empty() || !video_file.empty(); }
 };
 
@@ -38,13 +47,18 @@ class FrameSink {
   virtual int frames_written() const = 0;
 };
 
+// The run's plots (residue.png, blocking.png, rel_velocity.png in dir) of its curve, the time
+// axis ending at end_s (the run's time.duration_s), when the build has the renderer; returns
+// false (and says why in error) otherwise. Call it with the simulation released: the GL stack
+// it loads (about 110 MB resident under llvmpipe) then never adds to a large bed's memory.
+bool write_run_plots(const std::vector<Sample>& curve, double end_s, const std::string& dir, const std::string& legend,
+                     std::string* error);
+
 // nullptr when no picture output was asked for. Throws UsageError for bad flags, for a
 // renderer that cannot start, or when this build has no renderer.
-// The run's plots (residue.png, blocking.png, rel_velocity.png in dir) from the simulation's
-// curve, when the build has the renderer; returns false (and says why in error) otherwise.
-bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error);
 
-std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
-                                           const std::string& out_dir);
+// Frames every options.frame_every_s, else every scene.output.every_s; the stamp gives the
+// scene's F, A and mesh.
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir);
 
 }  // namespace sievelab

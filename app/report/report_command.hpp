@@ -11,16 +11,19 @@
 #include <string>
 #include <vector>
 
+#include "app/sweep/sweep_grid.hpp"
+
 namespace sievelab {
 
 struct ReportOptions {
   std::string source;
   std::string out_dir;
-  int seeds = 3;
+  int seeds = kDefaultSeeds;
   int parallel = 1;
   std::vector<std::string> sets;
   bool force = false;
   bool quiet = false;
+  bool stamp = true, key = true;  // over the frames (render/frame_annotation.hpp)
 };
 
 // The presets a figure name stands for: "fig6" -> fig6_woven_20hz, ...; a preset's own name

@@ -22,7 +22,7 @@ struct SweepOptions {
   std::string scene;
   std::vector<std::string> vary;  // "key=v1,v2"
   std::vector<std::string> sets;  // for every point
-  int seeds = 1;
+  int seeds = kDefaultSeeds;
   int parallel = 1;
   std::string out_dir;
   std::string aggregate_dir;      // --aggregate DIR: only aggregate an existing sweep
@@ -40,7 +40,7 @@ struct SweepPlan {
   std::vector<SweepAxis> axes;
   std::vector<SweepPoint> points;
   std::vector<std::string> user_sets;
-  int seeds = 1;
+  int seeds = kDefaultSeeds;
   bool particles_of_first_seed = false;    // particles.csv of the first seed (report frames)
 };
 int execute_sweep(const SweepPlan& plan, const std::string& dir, int parallel, bool emit_jobs, bool force, bool quiet);

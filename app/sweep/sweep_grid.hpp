@@ -44,6 +44,9 @@ struct SweepJob {
 };
 
 inline constexpr const char* kSeedKey = "particles.seed";
+// Seeds per point of `sweep`, `report` and `converge` unless --seeds says otherwise: three give a
+// standard deviation to compare differences with, at three times the cost of one.
+inline constexpr int kDefaultSeeds = 3;
 
 struct JobSettings {
   std::string executable;                // absolute path of sievelab (/proc/self/exe)
