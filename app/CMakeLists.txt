@@ -39,6 +39,7 @@ add_library(sievelab_app_lib STATIC
   commands/run_resume.cpp
   commands/info_commands.cpp
   commands/converge_study.cpp
+  commands/converge_plot.cpp
   commands/converge_command.cpp
   # sweep: grids of runs and their aggregate
   sweep/sweep_grid.cpp
@@ -49,6 +50,7 @@ add_library(sievelab_app_lib STATIC
   report/report_snapshot.cpp
   report/report_figures.cpp
   report/report_html.cpp
+  report/report_labels.cpp
   report/report_command.cpp
   # export: the LIGGGHTS deck and STL meshes
   export/stl_mesh.cpp

@@ -70,6 +70,7 @@ class RunOutputs {
 
   Sample record(Simulation& sim) {  // sample() updates the blocking map first
     Sample s = sim.sample();
+    s.t_s = round_to_resolution(s.t_s, sim.time_step().dt_s);  // on the step grid: 0.03, not 0.029999999999998948
     timeseries_.add_line(timeseries_line(s));
     append_blocking(blocking_, s.t_s, sim.apertures());
     if (particles_) {
@@ -292,7 +293,7 @@ int run_command(const RunOptions& options) {
   };
   InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
   try {
-    if (options.resume) cut_outputs_to(dir, sim->time_s());
+    if (options.resume) cut_outputs_to(dir, round_to_resolution(sim->time_s(), ts.dt_s));  // as the rows have it
     else prepare_out_dir(dir);
     RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
     if (!options.resume) {

@@ -1,6 +1,9 @@
 #include "app/outputs/number_format.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 namespace sievelab {
@@ -15,6 +18,14 @@ std::string format_number(float x) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, result.ptr);
+}
+
+double round_to_resolution(double x, double resolution) {
+  if (!(resolution > 0) || !std::isfinite(x)) return x;
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(resolution) - 1e-9)), 0, 17);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);  // correctly rounded (glibc)
+  return std::strtod(buffer, nullptr);
 }
 
 std::string format_toml_float(double x) {

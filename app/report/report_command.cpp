@@ -11,6 +11,7 @@
 #include "app/scene/presets.hpp"
 #include "app/report/report_figures.hpp"
 #include "app/report/report_html.hpp"
+#include "app/report/report_labels.hpp"
 #include "app/report/report_snapshot.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/scene/scene_file.hpp"
@@ -85,8 +86,10 @@ ReportPoint read_point(const json& point, const json& sweep, const fs::path& swe
   ReportPoint p;
   p.name = point.at("name").get<std::string>();
   p.scene = point.at("scene").get<std::string>();
-  p.description = preset_description(p.scene);
   p.sets = point.at("sets").get<std::vector<std::string>>();
+  p.label = point_label(p.sets, p.name);
+  // A sweep's points share one scene: each is told apart by its own values.
+  p.description = p.sets.empty() ? preset_description(p.scene) : p.scene + " with " + p.label;
   for (const std::string& s : sweep.at("sets").get<std::vector<std::string>>()) p.sets.push_back(s);
   for (const auto& run : point.at("runs")) p.runs.push_back(read_run(run, sweep_dir));
   try {
@@ -101,23 +104,25 @@ ReportPoint read_point(const json& point, const json& sweep, const fs::path& swe
   return p;
 }
 
-// The frames of the first finished run of the point that wrote particles.csv.
+// The frames of the first finished run of the point (from its state.bin, else particles.csv).
 void draw_frames(ReportPoint& p, const json& point, const LoadedScene& loaded, const fs::path& sweep_dir,
-                 const fs::path& out) {
-  p.frame_note = "no finished run of this point wrote particles.csv (sweep with --set output.particles=true)";
+                 const fs::path& out, const ReportOptions& options) {
+  p.frame_note = "no run of this point finished";
   for (std::size_t k = 0; k < p.runs.size(); ++k) {
     const fs::path run_dir = sweep_dir / point.at("runs")[k].at("dir").get<std::string>();
-    if (!p.runs[k].finished || !fs::exists(run_dir / "particles.csv")) continue;
+    if (!p.runs[k].finished) continue;
     Scene scene = loaded.scene;
     scene.particles.seed = p.runs[k].seed;
     Snapshot snapshot;
     std::string why;
     if (!final_snapshot(scene, run_dir, snapshot, &why)) {
       p.frame_note = why;
-      return;
+      continue;
     }
+    const BedFrameNotes notes{options.stamp, options.key, scene.vibration.frequency_hz, scene.vibration.amplitude_m,
+                              to_string(scene.mesh.kind)};
     const std::string oblique = p.name + "_oblique.png", top = p.name + "_top.png";
-    if (!write_bed_frames(snapshot, (out / oblique).string(), (out / top).string(), &why)) {
+    if (!write_bed_frames(snapshot, notes, (out / oblique).string(), (out / top).string(), &why)) {
       p.frame_note = "rendering failed: " + why;
       return;
     }
@@ -142,7 +147,22 @@ std::string grid_words(const json& sweep) {
   return text + ".";
 }
 
-int write_report(const fs::path& sweep_dir, const fs::path& out, const std::string& source, bool quiet) {
+// The PNGs the page shows, read back to be embedded in it.
+void embed_images(ReportData& data, const fs::path& out) {
+  std::vector<std::string> names{data.residue_png, data.blocking_png};
+  for (const ReportPoint& p : data.points) names.insert(names.end(), {p.oblique_png, p.top_png});
+  for (const std::string& name : names) {
+    if (name.empty()) continue;
+    std::ifstream in(out / name, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad() || bytes.empty()) data.notes.push_back(name + ": cannot be read back to embed it");
+    else data.images[name] = std::move(bytes);
+  }
+}
+
+int write_report(const fs::path& sweep_dir, const fs::path& out, const std::string& source,
+                 const ReportOptions& options) {
+  const bool quiet = options.quiet;
   if (const int status = aggregate_sweep(sweep_dir.string(), kLabel, true); status != kExitOk) return status;
   ReportData data;
   data.source = source;
@@ -166,17 +186,21 @@ int write_report(const fs::path& sweep_dir, const fs::path& out, const std::stri
   for (const auto& point : sweep.at("points")) {
     LoadedScene loaded;
     ReportPoint p = read_point(point, sweep, sweep_dir, loaded, data.notes);
-    if (!p.parameters.empty()) draw_frames(p, point, loaded, sweep_dir, out);
+    if (!p.parameters.empty()) draw_frames(p, point, loaded, sweep_dir, out, options);
     if (!quiet) std::printf("%s: %s: frames: %s\n", kLabel, p.name.c_str(), p.frame_note.c_str());
     data.points.push_back(std::move(p));
   }
   std::string error;
-  if (write_band_plot(data.curves, BandQuantity::residue, "Residue of small particles", (out / "residue.png").string(),
+  std::vector<PointCurve> labelled = data.curves;  // the legends in words: "F = 20 Hz", not "frequency_hz=20"
+  for (PointCurve& c : labelled)
+    for (const ReportPoint& p : data.points)
+      if (p.name == c.point) c.point = p.label;
+  if (write_band_plot(labelled, BandQuantity::residue, "Residue of small particles", (out / "residue.png").string(),
                       &error))
     data.residue_png = "residue.png";
   else
     data.notes.push_back("residue plot: " + error);
-  if (write_band_plot(data.curves, BandQuantity::blocked_percent, "Mesh blocking (cf. the paper's Fig. 13)",
+  if (write_band_plot(labelled, BandQuantity::blocked_percent, "Mesh blocking (cf. the paper's Fig. 13)",
                       (out / "blocking.png").string(), &error))
     data.blocking_png = "blocking.png";
   else
@@ -185,6 +209,7 @@ int write_report(const fs::path& sweep_dir, const fs::path& out, const std::stri
     for (const ReportRun& r : p.runs)
       if (!r.finished) data.notes.push_back(p.name + " seed " + std::to_string(r.seed) + ": " + r.status +
                                             " (left out of the curves)");
+  embed_images(data, out);
   std::ofstream html(out / "index.html");
   html << report_html(data);
   if (!html) {
@@ -213,7 +238,7 @@ int report_command(const ReportOptions& options) {
   }
   const fs::path out(options.out_dir);
   if (fs::is_directory(options.source) && fs::exists(fs::path(options.source) / "sweep.json"))
-    return write_report(options.source, out, options.source, options.quiet);
+    return write_report(options.source, out, options.source, options);
   const std::vector<std::string> scenes = report_scenes(options.source);
   if (scenes.empty()) {
     std::fprintf(stderr, "%s: %s: not a sweep folder (no sweep.json), a figure (no preset %s_*) or a preset/scene "
@@ -233,11 +258,11 @@ int report_command(const ReportOptions& options) {
   plan.points = scene_points(scenes);
   plan.user_sets = options.sets;
   plan.seeds = options.seeds;
-  plan.particles_of_first_seed = true;
+  plan.particles_of_first_seed = false;  // the frames come from each run's state.bin
   const fs::path runs = out / "runs";
   const int status = execute_sweep(plan, runs.string(), options.parallel, false, options.force, options.quiet);
   if (status == kExitInterrupted || !fs::exists(runs / "aggregate.csv")) return status;
-  const int written = write_report(runs, out, options.source, options.quiet);
+  const int written = write_report(runs, out, options.source, options);
   return status != kExitOk ? status : written;  // a failed run is in the report, and in the status
 }
 

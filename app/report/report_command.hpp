@@ -1,10 +1,11 @@
-// `sievelab report SOURCE --out DIR [--seeds N] [-j N] [--set k=v]`: an HTML report, DIR/index.html
-// with its PNGs beside it (residue.png, blocking.png, <point>_oblique.png, <point>_top.png), and
-// copies of the sweep's aggregate.csv and sweep.json.
+// `sievelab report SOURCE --out DIR [--seeds N] [-j N] [--set k=v] [--no-stamp] [--no-key]`: an
+// HTML report, DIR/index.html, one self-contained file with its pictures embedded (the PNGs
+// residue.png, blocking.png, <point>_oblique.png, <point>_top.png also beside it), and copies of
+// the sweep's aggregate.csv and sweep.json. The frames are drawn from each point's first
+// finished run's state.bin (else its particles.csv), with a stamp and a key.
 // SOURCE is a sweep folder (it has sweep.json), a figure name (fig6: every preset fig6_*), or a
 // preset or scene file. A figure or preset is first run as a sweep over its presets x --seeds
-// into DIR/runs (the first seed with particles.csv, for the frames); a second report into the
-// same DIR runs only what is missing.
+// into DIR/runs; a second report into the same DIR runs only what is missing.
 // The report needs the off-screen renderer: a build without it refuses with exit 2 before
 // running anything (a report without its figures is not worth attaching).
 #pragma once

@@ -1,9 +1,11 @@
 #include "app/report/report_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/sim/snapshot.hpp"
 #if defined(SIEVELAB_HAVE_RENDER)
+#include "render/frame_annotation.hpp"
 #include "render/gl_context.hpp"
 #include "render/plot_presets.hpp"
 #include "render/plot_renderer.hpp"
@@ -25,7 +27,7 @@ bool report_can_render() {
 // Sizes that keep each PNG well under 200 KB.
 constexpr int kPlotWidthPx = 900, kPlotHeightPx = 560;
 constexpr int kObliqueWidthPx = 800, kObliqueHeightPx = 450;
-constexpr int kTopSizePx = 360;
+constexpr int kTopSizePx = 450;
 
 bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantity, const std::string& title,
                      const std::string& path, std::string* error) {
@@ -64,23 +66,37 @@ bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantit
     spec.series.push_back(preset.series[k]);
   }
   if (blocked) spec.y = {false, 0.0, 100.0};
+  double end_s = 0;  // the axis ends where the runs did
+  for (const PointCurve& c : curves)
+    if (!c.rows.empty()) end_s = std::max(end_s, c.rows.back().t_s);
+  end_time_axis_at(spec, end_s);
   return write_plot_png(spec, kPlotWidthPx, kPlotHeightPx, path, error);
 }
 
-bool write_bed_frames(const Snapshot& snapshot, const std::string& oblique_path, const std::string& top_path,
-                      std::string* error) {
+bool write_bed_frames(const Snapshot& snapshot, const BedFrameNotes& notes, const std::string& oblique_path,
+                      const std::string& top_path, std::string* error) {
   auto context = create_offscreen_context(OffscreenBackend::automatic, error);
   if (!context) return false;
   auto renderer = SnapshotRenderer::create(error);
-  if (!renderer) return false;
+  auto plots = PlotRenderer::create(error);
+  if (!renderer || !plots) return false;
+  FrameAnnotation annotation;
+  annotation.stamp = notes.stamp;
+  annotation.key = notes.key;
+  annotation.labels = {notes.frequency_hz, notes.amplitude_m, notes.mesh};
   RenderOptions oblique;
   oblique.view = ViewPreset::oblique;
   RenderOptions top = oblique;
   top.view = ViewPreset::top;
-  const bool ok = write_snapshot_png(*renderer, snapshot, oblique, kObliqueWidthPx, kObliqueHeightPx, oblique_path,
-                                     error) &&
-                  write_snapshot_png(*renderer, snapshot, top, kTopSizePx, kTopSizePx, top_path, error);
-  renderer.reset();  // its GL objects go with the context still current
+  RgbaImage image;
+  const bool ok =
+      render_annotated_frame(*renderer, *plots, snapshot, oblique, annotation, kObliqueWidthPx, kObliqueHeightPx,
+                             image, error) &&
+      write_png(image, oblique_path, error) &&
+      render_annotated_frame(*renderer, *plots, snapshot, top, annotation, kTopSizePx, kTopSizePx, image, error) &&
+      write_png(image, top_path, error);
+  renderer.reset();  // their GL objects go with the context still current
+  plots.reset();
   return ok;
 }
 
@@ -92,7 +108,7 @@ bool write_band_plot(const std::vector<PointCurve>&, BandQuantity, const std::st
   return false;
 }
 
-bool write_bed_frames(const Snapshot&, const std::string&, const std::string&, std::string* error) {
+bool write_bed_frames(const Snapshot&, const BedFrameNotes&, const std::string&, const std::string&, std::string* error) {
   if (error) *error = "this build has no renderer";
   return false;
 }

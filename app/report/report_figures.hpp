@@ -20,8 +20,17 @@ enum class BandQuantity { residue, blocked_percent };
 bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantity, const std::string& title,
                      const std::string& path, std::string* error);
 
-// Two PNGs of one snapshot: oblique (the bed) and top (the blocking map, blocked apertures red).
-bool write_bed_frames(const Snapshot& snapshot, const std::string& oblique_path, const std::string& top_path,
-                      std::string* error);
+// What the frames' stamp says and whether the stamp and key are drawn
+// (render/frame_annotation.hpp).
+struct BedFrameNotes {
+  bool stamp = true, key = true;
+  double frequency_hz = 0, amplitude_m = 0;
+  std::string mesh;
+};
+
+// Two PNGs of one snapshot: oblique (the bed) and top (the blocking map: blocked apertures red,
+// or coloured by plug dwell when the snapshot has dwell times).
+bool write_bed_frames(const Snapshot& snapshot, const BedFrameNotes& notes, const std::string& oblique_path,
+                      const std::string& top_path, std::string* error);
 
 }  // namespace sievelab

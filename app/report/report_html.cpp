@@ -1,6 +1,7 @@
 #include "app/report/report_html.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 
@@ -96,12 +97,28 @@ std::string parameters_table(const ReportData& d) {
   return h + "</table>\n";
 }
 
-std::string figure(const std::string& png, const std::string& caption) {
-  return "<figure><img src=\"" + html_escape(png) + "\" alt=\"" + html_escape(caption) + "\"><figcaption>" +
+std::string figure(const ReportData& d, const std::string& png, const std::string& caption) {
+  const auto embedded = d.images.find(png);
+  const std::string src = embedded == d.images.end() ? html_escape(png) : "data:image/png;base64," + base64(embedded->second);
+  return "<figure><img src=\"" + src + "\" alt=\"" + html_escape(caption) + "\"><figcaption>" +
          html_escape(caption) + "</figcaption></figure>\n";
 }
 
 }  // namespace
+
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t group = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      group = group << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(group >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -135,19 +152,20 @@ std::string report_html(const ReportData& d) {
        "apertures, sampled instantaneously (DESIGN.md). Means and sample standard deviations are over seeds.</p>\n";
   for (const std::string& n : d.notes) h += "<p class=\"note\">" + html_escape(n) + "</p>\n";
 
-  h += "<h2>Points</h2>\n<table><tr><th>point</th><th>scene</th><th>overrides</th><th>description</th></tr>\n";
+  h += "<h2>Points</h2>\n<table><tr><th>point</th><th>values</th><th>scene</th><th>overrides</th><th>description</th>"
+       "</tr>\n";
   for (const ReportPoint& p : d.points) {
     std::string sets;
     for (const std::string& s : p.sets) sets += (sets.empty() ? "" : " ") + s;
-    h += "<tr>" + td(p.name) + td(p.scene) + td(sets) + td(p.description) + "</tr>\n";
+    h += "<tr>" + td(p.name) + td(p.label) + td(p.scene) + td(sets) + td(p.description) + "</tr>\n";
   }
   h += "</table>\n";
 
   h += "<h2>Residue against time</h2>\n";
-  if (!d.residue_png.empty()) h += figure(d.residue_png, "Residue R(t): seed mean (line) and ± 1 s.d. (band)");
+  if (!d.residue_png.empty()) h += figure(d, d.residue_png, "Residue R(t): seed mean (line) and ± 1 s.d. (band)");
   h += "<h2>Blocked apertures against time</h2>\n";
   if (!d.blocking_png.empty())
-    h += figure(d.blocking_png, "Blocked apertures B(t) in % of the countable ones: seed mean and ± 1 s.d. B is "
+    h += figure(d, d.blocking_png, "Blocked apertures B(t) in % of the countable ones: seed mean and ± 1 s.d. B is "
                                 "sampled instantaneously every output.every_s, whatever the phase of the vibration; "
                                 "where the bed lifts off each cycle it swings from sample to sample, so compare its "
                                 "envelope or a cycle mean with the paper's Fig. 13.");
@@ -160,9 +178,9 @@ std::string report_html(const ReportData& d) {
       h += "<p>No frames: " + html_escape(p.frame_note) + "</p>\n";
       continue;
     }
-    h += "<div class=\"frames\">" + figure(p.oblique_png, p.frame_note + ", oblique view (small spheres orange, large "
+    h += "<div class=\"frames\">" + figure(d, p.oblique_png, p.frame_note + ", oblique view (small spheres orange, large "
                                                                           "blue)") +
-         figure(p.top_png, p.frame_note + ", top view: blocked apertures red") + "</div>\n";
+         figure(d, p.top_png, p.frame_note + ", top view: the blocking map (its key gives the colours)") + "</div>\n";
   }
   h += "<h2>Runs: time step and cost</h2>\n" + runs_table(d);
   h += "<h2>Every parameter of the scene</h2>\n<p>Rows that differ between points are shaded.</p>\n" +

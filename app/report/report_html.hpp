@@ -1,8 +1,10 @@
 // The report's page: what `sievelab report` gathered (report_command.cpp) as one
-// self-contained index.html (inline style, no scripts, the PNGs beside it by relative name).
+// self-contained index.html (inline style, no scripts, the images embedded as data: URIs, so
+// that the one file can be mailed or attached; the PNGs stay beside it too).
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +24,7 @@ struct ReportRun {
 
 struct ReportPoint {
   std::string name, scene, description;
+  std::string label;              // its own values in words (report_labels.hpp), or its name
   std::vector<std::string> sets;  // the point's overrides (and the sweep's)
   std::vector<ReportRun> runs;
   std::vector<std::pair<std::string, std::string>> parameters;  // every scene key, resolved
@@ -38,9 +41,13 @@ struct ReportData {
   std::vector<PointCurve> curves;           // aggregate.csv, same order as points
   std::string residue_png, blocking_png;    // empty when not drawn
   std::vector<std::string> notes;           // problems met while gathering (shown at the top)
+  std::map<std::string, std::string> images;  // PNG name -> its bytes, embedded as data: URIs
 };
 
 std::string report_html(const ReportData& data);
+
+// Base64 of bytes (RFC 4648, section 4, with padding), for data: URIs.
+std::string base64(const std::string& bytes);
 
 // &, <, >, " as entities.
 std::string html_escape(const std::string& text);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "app/commands/run_resume.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -41,12 +42,41 @@ std::vector<std::vector<double>> last_sample(const std::filesystem::path& path, 
   return rows;
 }
 
+// The run's state.bin loaded into a Simulation of its scene (its own blocking map sampled
+// again). The state is tied to the run's resolved scene, whose output.particles the report's
+// own sweep may have set for the first seed: both are tried.
+bool snapshot_from_state(const Scene& scene, const std::filesystem::path& run_dir, Snapshot& out, std::string* why) {
+  const auto state = run_dir / kStateFileName;
+  if (!std::filesystem::exists(state)) {
+    if (why) *why = state.string() + " is missing";
+    return false;
+  }
+  Scene quiet = scene;
+  quiet.particles.settle = false;
+  for (const bool particles : {scene.output.particles, !scene.output.particles}) {
+    Scene identity = scene;
+    identity.output.particles = particles;
+    try {
+      Simulation sim(quiet, SimulationOptions{1, true});
+      sim.load_state(state, scene_identity(identity));
+      sim.sample();
+      out = sim.snapshot();
+      return true;
+    } catch (const std::exception& e) {
+      if (why) *why = state.string() + ": " + e.what();
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 bool final_snapshot(const Scene& scene, const std::filesystem::path& run_dir, Snapshot& out, std::string* why) {
+  std::string state_why;
+  if (snapshot_from_state(scene, run_dir, out, &state_why)) return true;
   const auto particles_csv = run_dir / "particles.csv";
   if (!std::filesystem::exists(particles_csv)) {
-    if (why) *why = particles_csv.string() + " is missing (run with --set output.particles=true for frames)";
+    if (why) *why = state_why + "; and " + particles_csv.string() + " is missing";
     return false;
   }
   try {

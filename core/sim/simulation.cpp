@@ -29,8 +29,27 @@ void start_vibration(World& w) {
 
 }  // namespace
 
+namespace {
+
+double smallest_radius_m(const World& w) {
+  double r_min = 1e300;
+  for (double radius : w.state.particles.radius) r_min = std::min(r_min, radius);
+  return r_min;
+}
+
+}  // namespace
+
 Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
-    : world_(std::make_unique<World>(scene, options)) {}
+    : world_(std::make_unique<World>(scene, options)) {
+  if (options.neighbour_skin_radii > 0 && world_->state.particles.size() > 0) {
+    world_->state.neighbours.skin_m = options.neighbour_skin_radii * smallest_radius_m(*world_);
+    rebuild_neighbours(*world_);
+  }
+}
+
+double Simulation::neighbour_skin_radii() const {
+  return world_->state.particles.size() > 0 ? world_->state.neighbours.skin_m / smallest_radius_m(*world_) : 0;
+}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;

@@ -61,6 +61,9 @@ struct EnergyLedger {
 struct SimulationOptions {
   int threads = 0;               // 0: all cores
   bool allow_unstable = false;   // run a dt above the critical step anyway (with a warning)
+  // Neighbour-list skin in smallest radii; 0: the engine's (0.4). The list is exact whatever
+  // the skin: it sets only how often the list is rebuilt (a cost knob, for `converge --skin`).
+  double neighbour_skin_radii = 0;
 };
 
 class World;  // the model, the state and the work space (core/sim/world.hpp)
@@ -76,6 +79,7 @@ class Simulation {
 
   const Scene& scene() const;
   const TimeStepReport& time_step() const;
+  double neighbour_skin_radii() const;  // the skin in use, in smallest radii
   std::vector<std::string> warnings() const;  // e.g. an allowed unstable dt
 
   // Generated bed with particles.settle: fall onto the closed shutter until at rest, then
