@@ -67,6 +67,11 @@ run_outputs)
   mentions o/summary.json '"partial": false'
   mentions o/summary.json '"steps": 2000'
   mentions o/summary.json '"critical_s"'
+  # times on the step grid, not the sum of n steps: 0.005, not 0.0050000000000000044
+  awk -F, 'NR > 1 && length($1) > 8 { exit 1 }' o/timeseries.csv || fail "unrounded times: $(head -3 o/timeseries.csv)"
+  awk -F, 'NR > 1 && length($1) > 8 { exit 1 }' o/particles.csv || fail "unrounded times in particles.csv"
+  mentions o/timeseries.csv $'\n0.005,'
+  mentions out.txt "wrote into o: timeseries.csv"  # the run lists what it wrote
   expect 0 "$bin" run drop --out o2 --quiet --threads 1  # a preset by name
   ;;
 no_overwrite)
@@ -224,6 +229,17 @@ frames_flags)
   fi
   expect 2 "$bin" run "$scenes/drop.toml" --out o2 --frames f --view sideways; mentions err.txt "--view"
   expect 2 "$bin" run "$scenes/drop.toml" --out o --frames f --size 12x; mentions err.txt "--size"
+  # picture flags without --frames are refused, naming what is missing
+  for flag in "--frame-every 0.01" "--view top" "--colour speed" "--color height" "--size 64x48" "--no-stamp" "--no-key"; do
+    expect 2 "$bin" run "$scenes/drop.toml" --out o3 $flag; mentions err.txt "needs --frames"
+    [ ! -e o3 ] || fail "o3 written although $flag was refused"
+  done
+  expect 2 "$bin" run "$scenes/drop.toml" --out o3 --frames f --colour rainbow; mentions err.txt "--colour rainbow"
+  if [ "$render" = render ]; then
+    expect 0 "$bin" run "$scenes/drop.toml" --out o4 --threads 1 --quiet --frames o4/f --size 64x48 --color speed \
+      --no-stamp --no-key
+    [ "$(ls o4/f | grep -c '^frame_.*\.png$')" -eq 5 ] || fail "--color: $(ls o4/f | wc -l) frames, wanted 5"
+  fi
   ;;
 installed_layout)
   # an installed sievelab finds presets in <prefix>/share/sievelab/scenes
@@ -297,17 +313,21 @@ report_sweep)
   if [ "$render" != render ]; then
     expect 2 "$bin" report tiny_sieve --out rep; mentions err.txt "renderer"; [ ! -e rep ] || fail "rep created"
   else
-    expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw -q \
-      --set output.particles=true
+    # no output.particles: the frames come from each run's state.bin
+    expect 0 "$bin" sweep tiny_sieve --vary vibration.frequency_hz=20,36 --seeds 2 -j 2 --out sw -q
+    [ ! -e sw/frequency_hz=36/seed-1/particles.csv ] || fail "the sweep wrote particles.csv"
     expect 0 "$bin" report sw --out rep
     [ -s rep/index.html ] || fail "no rep/index.html"
-    mentions rep/index.html 'src="residue.png"'; mentions rep/index.html 'src="blocking.png"'
-    mentions rep/index.html 'src="frequency_hz=36_top.png"'; mentions rep/index.html "vibration.amplitude_m"
-    for png in $(grep -o 'src="[^"]*"' rep/index.html | sed 's/src="//; s/"$//'); do
-      [ -s "rep/$png" ] || fail "index.html shows $png, which does not exist"
-    done
-    [ "$(grep -o 'src="[^"]*png"' rep/index.html | wc -l)" -eq 6 ] || fail "wanted 6 pictures in index.html"
-    # a preset: run as a sweep into rep2/runs first (particles.csv of the first seed for the frames)
+    mentions rep/index.html "vibration.amplitude_m"
+    mentions rep/index.html "F = 36 Hz"  # the point's own values in words
+    # one self-contained file: every picture embedded, nothing loaded from elsewhere
+    [ "$(grep -o 'src="data:image/png;base64,' rep/index.html | wc -l)" -eq 6 ] || fail "wanted 6 embedded pictures"
+    if grep -o 'src="[^"]*"' rep/index.html | grep -qv '^src="data:'; then
+      fail "index.html loads a file: $(grep -o 'src="[^"]\{0,40\}' rep/index.html | grep -v data: | head -3)"
+    fi
+    [ -s rep/frequency_hz=36_top.png ] || fail "no frame of a point drawn from its state.bin"
+    if grep -q "No frames" rep/index.html; then fail "a point without frames: $(grep -o 'No frames[^<]*' rep/index.html)"; fi
+    # a preset: run as a sweep into rep2/runs first
     expect 0 "$bin" report tiny_sieve --seeds 2 -j 2 --out rep2 -q
     [ -s rep2/runs/tiny_sieve/seed-2/summary.json ] || fail "report did not run the preset's seeds"
     [ -s rep2/tiny_sieve_oblique.png ] || fail "no frame of the preset's bed"

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/outputs/csv_outputs.hpp"
+#include "app/outputs/number_format.hpp"
 #include "app/outputs/progress.hpp"
 #include "app/outputs/summary_json.hpp"
 #include "tests/app/temp_dir.hpp"
@@ -153,6 +154,24 @@ TEST(Progress, TextShowsTimePercentRatesAndEta) {
   EXPECT_NE(text.find("10000 steps/s"), std::string::npos) << text;
   EXPECT_NE(text.find("rtf 0.1"), std::string::npos) << text;
   EXPECT_NE(text.find("ETA 0:10"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+TEST(NumberFormat, TimesRoundToTheirResolution) {
+  // t = n dt summed in floating point carries noise digits; on the step grid it prints short.
+  double t = 0;
+  for (int k = 0; k < 3000; ++k) t += 1e-5;
+  ASSERT_NE(format_number(t), "0.03");  // the sum itself is not 0.03
+  EXPECT_EQ(format_number(round_to_resolution(t, 1e-5)), "0.03");
+  EXPECT_EQ(format_number(round_to_resolution(0.029999999999998948, 1e-5)), "0.03");
+  EXPECT_EQ(format_number(round_to_resolution(0.123456789, 6e-6)), "0.123457");  // 6 decimals resolve 6e-6
+  // distinct steps stay distinct
+  EXPECT_NE(round_to_resolution(1 * 1e-5, 1e-5), round_to_resolution(2 * 1e-5, 1e-5));
 }
 
 }  // namespace
