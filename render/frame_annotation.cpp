@@ -171,7 +171,9 @@ bool render_annotated_frame(SnapshotRenderer& bed, PlotRenderer& plots, const Sn
   RgbaImage layer;
   const PlotPrimitives p =
       layout_frame_annotation(snapshot, options, annotation, width_px, height_px, plots.text_measure());
-  if (!plots.render(p, layer, error)) return false;
+  // No multisampling: the layer is boxes and text, and a second multisampled frame-sized
+  // target would cost tens of MB at 1280x720 under llvmpipe.
+  if (!plots.render(p, layer, error, 0)) return false;
   composite_over(out, layer);
   return true;
 }

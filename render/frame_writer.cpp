@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -108,6 +111,9 @@ void FrameWriter::release_context() {
   renderer_.reset();
   plots_.reset();
   context_.reset();
+#if defined(__GLIBC__)
+  malloc_trim(0);  // llvmpipe's freed buffers back to the system before the run's plots make theirs
+#endif
 }
 
 bool FrameWriter::due(double t_s) const {

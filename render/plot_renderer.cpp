@@ -167,9 +167,9 @@ void PlotRenderer::draw(const PlotPrimitives& p) {
   gl::Disable(GL_BLEND);
 }
 
-bool PlotRenderer::render(const PlotPrimitives& p, RgbaImage& out, std::string* error) {
+bool PlotRenderer::render(const PlotPrimitives& p, RgbaImage& out, std::string* error, int samples) {
   const int w = static_cast<int>(std::lround(p.width_px)), h = static_cast<int>(std::lround(p.height_px));
-  if (!impl_->target.ensure(w, h, 4, error)) return false;
+  if (!impl_->target.ensure(w, h, samples, error)) return false;
   impl_->target.bind_for_drawing();
   draw(p);
   out = impl_->target.read_back();

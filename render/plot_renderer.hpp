@@ -28,8 +28,9 @@ class PlotRenderer {
 
   // Clears to the background and draws into the framebuffer bound now (viewport 0, 0, w, h).
   void draw(const PlotPrimitives& primitives);
-  // Off-screen with 4x multisampling; RGBA rows from the top.
-  bool render(const PlotPrimitives& primitives, RgbaImage& out, std::string* error = nullptr);
+  // Off-screen with `samples`x multisampling (0: none, for layers of axis-aligned boxes and
+  // text, which the font's coverage already smooths); RGBA rows from the top.
+  bool render(const PlotPrimitives& primitives, RgbaImage& out, std::string* error = nullptr, int samples = 4);
   // layout_plot with this font, then render.
   bool render(const PlotSpec& spec, int width_px, int height_px, RgbaImage& out, const PlotStyle& style = {},
               std::string* error = nullptr);

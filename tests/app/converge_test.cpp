@@ -9,6 +9,9 @@
 
 #include "app/commands/converge_command.hpp"
 #include "app/commands/converge_study.hpp"
+#include "app/scene/presets.hpp"
+#include "app/scene/scene_file.hpp"
+#include "core/sim/simulation.hpp"
 
 namespace sievelab {
 namespace {
@@ -112,6 +115,21 @@ TEST(ConvergeCommand, ImpactPresetEndToEnd) {
 #endif
   // a second run into the same folder is refused without --force
   EXPECT_EQ(converge_command(o), 2);
+}
+
+}  // namespace
+}  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+// `converge --skin` sets the neighbour skin through SimulationOptions, and reads back what it ran.
+TEST(ConvergeCommand, SkinIsAnOptionOfTheSimulation) {
+  const LoadedScene loaded = load_scene_file(resolve_scene_argument("impact_wire"), {});
+  EXPECT_NEAR(Simulation(loaded.scene, SimulationOptions{1, false}).neighbour_skin_radii(), 0.4, 1e-12);
+  SimulationOptions wide{1, false};
+  wide.neighbour_skin_radii = 0.9;
+  EXPECT_NEAR(Simulation(loaded.scene, wide).neighbour_skin_radii(), 0.9, 1e-12);
 }
 
 }  // namespace
