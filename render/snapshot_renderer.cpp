@@ -269,7 +269,7 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   const bool top = o.view == ViewPreset::top && !o.camera;
   if (top ? o.blocked_overlay_in_top_view : o.blocked_overlay_in_bed_views) {
     gl::Disable(GL_DEPTH_TEST);
-    m.draw_highlights(camera, model, top ? 0.6f : 0.45f);
+    m.draw_highlights(camera, model, top ? 0.6f : 0.3f);
     gl::Enable(GL_DEPTH_TEST);
   }
   gl::DepthMask(GL_TRUE);

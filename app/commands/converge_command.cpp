@@ -239,7 +239,7 @@ std::vector<Row> run_ladder(const Scene& scene, const std::vector<double>& dts,
         }
         if (r.ok()) row.skin = r.skin;
         char line[256];
-        std::snprintf(line, sizeof line, "  dt %-9s skin %-5s seed %-3llu %8.2f s wall %8.2f s cpu  %s",
+        std::snprintf(line, sizeof line, "  dt %-9s skin %-5s seed %-3llu %9.3g s wall %9.3g s cpu  %s",
                       format_number(dt).c_str(), format_number(r.skin).c_str(),
                       static_cast<unsigned long long>(r.seed), r.wall_s, r.cpu_s,
                       r.ok() ? ("energy residual " + format_number(r.energy_residual)).c_str() : r.status.c_str());
@@ -279,11 +279,11 @@ void print_table(const std::vector<Row>& rows, const Row* reference, bool impact
   for (const Row& r : rows) {
     char line[256];
     if (impact)
-      std::snprintf(line, sizeof line, "dt %-9s %8.2f s  contact %-10s rebound %-10s energy %s",
+      std::snprintf(line, sizeof line, "dt %-9s %9.3g s  contact %-10s rebound %-10s energy %s",
                     format_number(r.dt_s).c_str(), r.wall_s, csv_number(r.duration_error).c_str(),
                     csv_number(r.rebound_error).c_str(), csv_number(r.energy_residual_max).c_str());
     else
-      std::snprintf(line, sizeof line, "dt %-9s %8.2f s  residue max %-10s (floor %-10s) blocked max %-10s (floor %s)",
+      std::snprintf(line, sizeof line, "dt %-9s %9.3g s  residue max %-10s (floor %-10s) blocked max %-10s (floor %s)",
                     format_number(r.dt_s).c_str(), r.wall_s, csv_number(r.residue_error.max).c_str(),
                     csv_number(r.residue_error.floor_max).c_str(), csv_number(r.blocked_error.max).c_str(),
                     csv_number(r.blocked_error.floor_max).c_str());

@@ -27,7 +27,7 @@ bool report_can_render() {
 // Sizes that keep each PNG well under 200 KB.
 constexpr int kPlotWidthPx = 900, kPlotHeightPx = 560;
 constexpr int kObliqueWidthPx = 800, kObliqueHeightPx = 450;
-constexpr int kTopSizePx = 450;
+constexpr int kTopWidthPx = 800, kTopHeightPx = 450;  // room for the key beside the disc
 
 bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantity, const std::string& title,
                      const std::string& path, std::string* error) {
@@ -93,7 +93,7 @@ bool write_bed_frames(const Snapshot& snapshot, const BedFrameNotes& notes, cons
       render_annotated_frame(*renderer, *plots, snapshot, oblique, annotation, kObliqueWidthPx, kObliqueHeightPx,
                              image, error) &&
       write_png(image, oblique_path, error) &&
-      render_annotated_frame(*renderer, *plots, snapshot, top, annotation, kTopSizePx, kTopSizePx, image, error) &&
+      render_annotated_frame(*renderer, *plots, snapshot, top, annotation, kTopWidthPx, kTopHeightPx, image, error) &&
       write_png(image, top_path, error);
   renderer.reset();  // their GL objects go with the context still current
   plots.reset();
