@@ -28,7 +28,12 @@ std::vector<int> line_indices(double pitch_m, double clip_radius_m) {
 
 // A tube of radius r around the centre line of woven wire `index` along `axis`.
 void append_wire_tube(TriangleMesh& out, const MeshGeometry& g, int axis, int index, double clip_radius_m) {
-  constexpr int kSides = 8, kSamplesPerPitch = 8;  // smooth enough at 1280 px across the column
+  // Smooth enough at 1280 px across the paper's 0.2 m column; a wider column (a bench bed of
+  // 84,400 spheres in 2 m) gets fewer, since a frame shows it smaller: the detail stays about a
+  // pixel, and the model about 20 MB instead of several hundred.
+  const double column_scale = std::max(1.0, clip_radius_m / 0.1);
+  const int kSides = column_scale > 4 ? 4 : 8;
+  const int kSamplesPerPitch = std::max(2, static_cast<int>(std::lround(8 / column_scale)));
   const double offset = (index + 0.5) * g.pitch_m;  // the wire's place across the lattice
   const double half_length = half_chord(clip_radius_m, offset);
   const int samples = std::max(2, static_cast<int>(std::ceil(2 * half_length / g.pitch_m * kSamplesPerPitch)) + 1);
