@@ -124,7 +124,7 @@ std::string VtkSeries::name(const char* part, int index) const {
 }
 
 void VtkSeries::after_step(const Simulation& sim) {
-  const double t = sim.time_s();
+  const double t = round_to_resolution(sim.time_s(), sim.time_step().dt_s);  // as the CSV rows have it
   // a millionth of the interval absorbs the rounding of t = n dt (as render/frame_writer.cpp)
   if (!entries_.empty() && t < next_due_s_ - 1e-6 * every_s_) return;
   const int index = dumps();
