@@ -99,7 +99,9 @@ VtkSeries::VtkSeries(const fs::path& dir, double every_s, const SieveDrawing& dr
     while (std::getline(in, line)) {
       double t = 0;
       int index = 0;
-      if (std::sscanf(line.c_str(), "%lf,%d", &t, &index) == 2 && t <= resume_t_s) entries_.push_back({t, index});
+      // the times are rounded to the step's decimals: a millionth of the interval absorbs that
+      if (std::sscanf(line.c_str(), "%lf,%d", &t, &index) == 2 && t <= resume_t_s + 1e-6 * every_s_)
+        entries_.push_back({t, index});
     }
   }
   // the dumps of the run (or of its part after the resume point) are written afresh
