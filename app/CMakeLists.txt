@@ -29,6 +29,7 @@ add_library(sievelab_app_lib STATIC
   outputs/summary_json.cpp
   outputs/progress.cpp
   outputs/frame_hook.cpp
+  outputs/written_files.cpp
   outputs/vtk_geometry.cpp
   outputs/vtk_writer.cpp
   # the settled-bed cache
@@ -38,6 +39,7 @@ add_library(sievelab_app_lib STATIC
   commands/run_resume.cpp
   commands/info_commands.cpp
   commands/converge_study.cpp
+  commands/converge_plot.cpp
   commands/converge_command.cpp
   # sweep: grids of runs and their aggregate
   sweep/sweep_grid.cpp
@@ -48,6 +50,7 @@ add_library(sievelab_app_lib STATIC
   report/report_snapshot.cpp
   report/report_figures.cpp
   report/report_html.cpp
+  report/report_labels.cpp
   report/report_command.cpp
   # export: the LIGGGHTS deck and STL meshes
   export/stl_mesh.cpp

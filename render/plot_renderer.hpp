@@ -28,8 +28,9 @@ class PlotRenderer {
 
   // Clears to the background and draws into the framebuffer bound now (viewport 0, 0, w, h).
   void draw(const PlotPrimitives& primitives);
-  // Off-screen with 4x multisampling; RGBA rows from the top.
-  bool render(const PlotPrimitives& primitives, RgbaImage& out, std::string* error = nullptr);
+  // Off-screen with `samples`x multisampling (0: none, for layers of axis-aligned boxes and
+  // text, which the font's coverage already smooths); RGBA rows from the top.
+  bool render(const PlotPrimitives& primitives, RgbaImage& out, std::string* error = nullptr, int samples = 4);
   // layout_plot with this font, then render.
   bool render(const PlotSpec& spec, int width_px, int height_px, RgbaImage& out, const PlotStyle& style = {},
               std::string* error = nullptr);
@@ -44,5 +45,14 @@ class PlotRenderer {
 // is gone afterwards: a caller with its own context makes it current again before drawing.
 bool write_plot_png(const PlotSpec& spec, int width_px, int height_px, const std::string& path,
                     std::string* error = nullptr, const PlotStyle& style = {});
+
+// Several plots of one size through one context (made for them and gone afterwards), in order;
+// stops at the first that fails.
+struct PlotFile {
+  PlotSpec spec;
+  std::string path;
+};
+bool write_plot_pngs(const std::vector<PlotFile>& plots, int width_px, int height_px, std::string* error = nullptr,
+                     const PlotStyle& style = {});
 
 }  // namespace sievelab

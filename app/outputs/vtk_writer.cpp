@@ -99,7 +99,9 @@ VtkSeries::VtkSeries(const fs::path& dir, double every_s, const SieveDrawing& dr
     while (std::getline(in, line)) {
       double t = 0;
       int index = 0;
-      if (std::sscanf(line.c_str(), "%lf,%d", &t, &index) == 2 && t <= resume_t_s) entries_.push_back({t, index});
+      // the times are rounded to the step's decimals: a millionth of the interval absorbs that
+      if (std::sscanf(line.c_str(), "%lf,%d", &t, &index) == 2 && t <= resume_t_s + 1e-6 * every_s_)
+        entries_.push_back({t, index});
     }
   }
   // the dumps of the run (or of its part after the resume point) are written afresh
@@ -124,7 +126,7 @@ std::string VtkSeries::name(const char* part, int index) const {
 }
 
 void VtkSeries::after_step(const Simulation& sim) {
-  const double t = sim.time_s();
+  const double t = round_to_resolution(sim.time_s(), sim.time_step().dt_s);  // as the CSV rows have it
   // a millionth of the interval absorbs the rounding of t = n dt (as render/frame_writer.cpp)
   if (!entries_.empty() && t < next_due_s_ - 1e-6 * every_s_) return;
   const int index = dumps();
