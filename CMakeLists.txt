@@ -19,9 +19,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
-# Determinism: no fused multiply-add contraction, so results do not depend on what the
-# compiler chose to fuse (Box2D does the same).
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# What every sievelab target is built with, set per target (third-party code compiled into a
+# target keeps its own flags, see app/gui/CMakeLists.txt):
+#   -Wall -Wextra       warnings, kept clean in GCC and clang;
+#   -ffp-contract=off   determinism: no fused multiply-add contraction, so results do not depend
+#                       on what the compiler chose to fuse (Box2D does the same).
+function(sievelab_target_defaults)
+  foreach(target IN LISTS ARGN)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off)
+  endforeach()
+endfunction()
 # Wider vectors for the whole build (-march). The results stay bit for bit those of the portable
 # build: no contraction and no reassociation either way, and libm picks its code path at run
 # time whatever the flags. Without it the hot loops still get them (SIEVELAB_CPU_CLONES below).
@@ -78,8 +85,13 @@ if(SIEVELAB_BUILD_APP OR SIEVELAB_BUILD_GUI)
 endif()
 
 if(SIEVELAB_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "sievelab: GoogleTest not found - building without the tests")
+  endif()
 endif()
 
 if(SIEVELAB_BUILD_BENCH)

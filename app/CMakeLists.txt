@@ -1,9 +1,14 @@
 # app: the faces over the core. The `sievelab` command line is headless (no GLFW, no ImGui);
 # the window (sievelab-gui) lives under app/gui and is added at the end of this file.
 
-find_package(nlohmann_json 3 REQUIRED)
-find_path(SIEVELAB_TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)   # libtomlplusplus-dev (header-only use)
-find_path(SIEVELAB_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)      # libcli11-dev
+find_package(nlohmann_json 3 QUIET)
+find_path(SIEVELAB_TOMLPP_INCLUDE_DIR toml++/toml.h)   # libtomlplusplus-dev (header-only use)
+find_path(SIEVELAB_CLI11_INCLUDE_DIR CLI/CLI.hpp)      # libcli11-dev
+if(NOT (nlohmann_json_FOUND AND SIEVELAB_TOMLPP_INCLUDE_DIR AND SIEVELAB_CLI11_INCLUDE_DIR))
+  message(STATUS "sievelab: nlohmann-json, toml++ or CLI11 missing (scripts/install-deps.sh) - "
+                 "building without the command line and the window")
+  return()
+endif()
 
 # libFuzzer builds instrument the parser (this folder's code) for coverage; clang only.
 if(SIEVELAB_BUILD_FUZZ)
@@ -54,6 +59,7 @@ add_library(sievelab_app_lib STATIC
   export/liggghts_deck.cpp)
 target_include_directories(sievelab_app_lib PUBLIC ${PROJECT_SOURCE_DIR} ${SIEVELAB_TOMLPP_INCLUDE_DIR})
 target_link_libraries(sievelab_app_lib PUBLIC sievelab_core PRIVATE nlohmann_json::nlohmann_json)
+sievelab_target_defaults(sievelab_app_lib)
 target_compile_definitions(sievelab_app_lib
   PUBLIC SIEVELAB_VERSION="${PROJECT_VERSION}"
   PRIVATE SIEVELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
@@ -67,6 +73,7 @@ if(SIEVELAB_BUILD_APP)
   add_executable(sievelab main.cpp)
   target_include_directories(sievelab PRIVATE ${SIEVELAB_CLI11_INCLUDE_DIR})
   target_link_libraries(sievelab PRIVATE sievelab_app_lib)
+  sievelab_target_defaults(sievelab)
 
   include(GNUInstallDirs)
   # component "cli": `cmake --install BUILD --component cli` installs the command line alone
@@ -80,6 +87,7 @@ endif()
 if(SIEVELAB_BUILD_FUZZ)
   add_executable(scene_parser_fuzz fuzz/scene_parser_fuzz.cpp)
   target_link_libraries(scene_parser_fuzz PRIVATE sievelab_app_lib)
+  sievelab_target_defaults(scene_parser_fuzz)
   target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 

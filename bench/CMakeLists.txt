@@ -4,19 +4,23 @@
 #   sievelab_split_probe  what two cores pay for splitting contiguous arrays (no simulator)
 add_library(sievelab_bench_scene STATIC bench_scene.cpp)
 target_link_libraries(sievelab_bench_scene PUBLIC sievelab_core)
+sievelab_target_defaults(sievelab_bench_scene)
 
 add_executable(sievelab_step_probe step_probe.cpp)
 target_link_libraries(sievelab_step_probe PRIVATE sievelab_bench_scene)
+sievelab_target_defaults(sievelab_step_probe)
 
 add_executable(sievelab_split_probe split_probe.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sievelab_split_probe PRIVATE Threads::Threads)
 target_include_directories(sievelab_split_probe PRIVATE ${PROJECT_SOURCE_DIR})
+sievelab_target_defaults(sievelab_split_probe)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(sievelab_bench_step step_bench.cpp)
   target_link_libraries(sievelab_bench_step PRIVATE sievelab_bench_scene benchmark::benchmark)
+  sievelab_target_defaults(sievelab_bench_step)
   target_compile_definitions(sievelab_bench_step PRIVATE SIEVELAB_BENCH_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 else()
   message(STATUS "sievelab: Google Benchmark not found - no sievelab_bench_step")

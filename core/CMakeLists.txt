@@ -1,5 +1,30 @@
 # core: the physics. Links the standard library and Eigen only.
-file(GLOB_RECURSE SIEVELAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(sievelab_core STATIC ${SIEVELAB_CORE_SOURCES})
+add_library(sievelab_core STATIC
+  contact/contact_law.cpp
+  contact/restitution.cpp
+  contact/time_step.cpp
+  io/state_file.cpp
+  mesh/bead_mesh.cpp
+  mesh/mesh.cpp
+  mesh/plate_mesh.cpp
+  mesh/woven_mesh.cpp
+  model/scene.cpp
+  neighbor/verlet_list.cpp
+  sim/bed.cpp
+  sim/diagnostics.cpp
+  sim/energy.cpp
+  sim/particles.cpp
+  sim/preflight.cpp
+  sim/simulation.cpp
+  sim/world.cpp
+  # the step: its order (step), the passes' scheduling and pass A (step_passes), passes B and C
+  # (contact_pass), the pair constants built with the list (pair_table)
+  sim/step.cpp
+  sim/step_passes.cpp
+  sim/contact_pass.cpp
+  sim/pair_table.cpp
+  util/cpu_clones.cpp
+  util/thread_pool.cpp)
 target_include_directories(sievelab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_core PUBLIC Eigen3::Eigen Threads::Threads)
+sievelab_target_defaults(sievelab_core)

@@ -15,6 +15,7 @@ add_custom_command(
 
 add_library(sievelab_render STATIC ${SIEVELAB_RENDER_SOURCES} ${SIEVELAB_EMBEDDED_SHADERS})
 target_link_libraries(sievelab_render PUBLIC sievelab_core)
+sievelab_target_defaults(sievelab_render)
 target_include_directories(sievelab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(sievelab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 if(OSMESA_FOUND)

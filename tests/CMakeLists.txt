@@ -10,6 +10,7 @@ function(sievelab_add_test_dir name dir)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  sievelab_target_defaults(${name})
   target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # runs of the executable a test starts keep their settled beds in the build tree, not in the

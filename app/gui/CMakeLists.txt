@@ -5,12 +5,14 @@
 # without a display.
 add_library(sievelab_gui_sim STATIC sim_loop.cpp sim_thread.cpp)
 target_link_libraries(sievelab_gui_sim PUBLIC sievelab_app_lib Threads::Threads)
+sievelab_target_defaults(sievelab_gui_sim)
 
 # The window's layout, its mouse camera (over the renderer's camera presets) and its run
 # history (the curves of the plots): no GLFW, no ImGui, so that tests/gui can check them.
 if(TARGET sievelab_render)
   add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp run_history.cpp)
   target_link_libraries(sievelab_gui_view PUBLIC sievelab_gui_sim sievelab_render)
+  sievelab_target_defaults(sievelab_gui_view)
 endif()
 
 find_package(PkgConfig)
@@ -49,6 +51,7 @@ target_include_directories(sievelab-gui SYSTEM PRIVATE ${SIEVELAB_IMGUI_INCLUDE_
                            ${SIEVELAB_CLI11_INCLUDE_DIR})
 target_link_libraries(sievelab-gui PRIVATE sievelab_gui_sim sievelab_gui_view PkgConfig::GLFW3
                       ${SIEVELAB_IMGUI_LIBRARY} ${SIEVELAB_STB_LIBRARY} ${CMAKE_DL_LIBS})
+sievelab_target_defaults(sievelab-gui)
 
 include(GNUInstallDirs)
 install(TARGETS sievelab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

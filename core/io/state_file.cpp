@@ -22,9 +22,7 @@ constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8;
 // The real-valued particle arrays, in the order they are stored.
 template <class P>
 auto real_arrays(P& p) {
-  return std::array{&p.x,  &p.y,  &p.z,  &p.vx, &p.vy, &p.vz, &p.wx, &p.wy,     &p.wz,         &p.fx,
-                    &p.fy, &p.fz, &p.tx, &p.ty, &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia,
-                    &p.work_in, &p.dissipated, &p.x0, &p.y0, &p.z0};
+  return Particles::real_arrays(p);
 }
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
@@ -269,7 +267,6 @@ void restore_neighbours(World& w, const Saved& saved) {
     s.neighbours.touching[k] = saved.pairs[k].touching;
   }
   s.neighbours.builds = saved.builds;
-  w.constants_build = ~std::uint64_t{0};  // per-pair constants again for this list
 }
 
 }  // namespace

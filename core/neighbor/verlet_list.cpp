@@ -8,16 +8,33 @@
 
 namespace sievelab {
 
-
 int block_count(std::size_t n) {
   const std::size_t extra = n / 16384;
   return static_cast<int>(std::min<std::size_t>(2 + 2 * extra, 64));
 }
 
-SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
+namespace {
+
+constexpr std::uint32_t kGone = ~std::uint32_t{0};
+
+// The cell grid of one build: cells no smaller than the largest reach, x slowest and z fastest,
+// so that contiguous index ranges are slabs across the column (see the blocks).
+struct CellGrid {
+  double lo[3] = {1e300, 1e300, 1e300};
+  double cell = 0;
+  long dims[3] = {1, 1, 1};
+  long cell_of(const Particles& p, std::size_t i, long (&c)[3]) const {
+    const double q[3] = {p.x[i], p.y[i], p.z[i]};
+    for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<long>((q[d] - lo[d]) / cell), 0L, dims[d] - 1);
+    return (c[0] * dims[1] + c[1]) * dims[2] + c[2];
+  }
+  std::size_t cells() const { return static_cast<std::size_t>(dims[0] * dims[1] * dims[2]); }
+};
+
+// 1. remember the history of the pairs in contact, by their particles
+// (counted first: the held pairs are the largest scratch of a rebuild, no growth slack)
+void hold_histories(VerletList& list) {
   VerletList::Scratch& sc = list.scratch;
-  // 1. remember the history of the pairs in contact, by their particles
-  // (counted first: the held pairs are the largest scratch of a rebuild, no growth slack)
   std::size_t held = 0;
   for (std::size_t k = 0; k < list.owner.size(); ++k) {
     const double* s = &list.xi[3 * k];
@@ -29,63 +46,68 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
     const double* s = &list.xi[3 * k];
     if (s[0] != 0 || s[1] != 0 || s[2] != 0) sc.old.push_back({list.owner[k], list.partner[k], {s[0], s[1], s[2]}});
   }
+}
 
-  // 2. sort the living particles by cell
-  const std::size_t n_all = p.size();
+// The grid over the living particles (into sc.living); grown if a stray particle would make
+// it huge.
+CellGrid grid_of_living(VerletList& list, const Particles& p, const std::vector<std::uint8_t>& alive) {
+  VerletList::Scratch& sc = list.scratch;
+  CellGrid g;
   double rmax = 0;
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  double hi[3] = {-1e300, -1e300, -1e300};
   sc.living.clear();
-  for (std::size_t i = 0; i < n_all; ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     if (!alive[i]) continue;
     sc.living.push_back(static_cast<std::uint32_t>(i));
     rmax = std::max(rmax, p.radius[i]);
     const double c[3] = {p.x[i], p.y[i], p.z[i]};
-    for (int d = 0; d < 3; ++d) { lo[d] = std::min(lo[d], c[d]); hi[d] = std::max(hi[d], c[d]); }
+    for (int d = 0; d < 3; ++d) { g.lo[d] = std::min(g.lo[d], c[d]); hi[d] = std::max(hi[d], c[d]); }
   }
-  const std::vector<std::uint32_t>& living = sc.living;
-  // cells no smaller than the largest reach; grown if a stray particle would make the grid huge
-  double cell = std::max(2 * rmax + list.skin_m, 1e-9);
-  long dims[3] = {1, 1, 1};
-  const double max_cells = 8.0 * static_cast<double>(living.size()) + 64.0;
+  g.cell = std::max(2 * rmax + list.skin_m, 1e-9);
+  const double max_cells = 8.0 * static_cast<double>(sc.living.size()) + 64.0;
   for (;;) {
     double total = 1;
-    if (!living.empty())
+    if (!sc.living.empty())
       for (int d = 0; d < 3; ++d) {
-        dims[d] = static_cast<long>((hi[d] - lo[d]) / cell) + 1;
-        total *= static_cast<double>(dims[d]);
+        g.dims[d] = static_cast<long>((hi[d] - g.lo[d]) / g.cell) + 1;
+        total *= static_cast<double>(g.dims[d]);
       }
     if (total <= max_cells) break;
-    cell *= 1.25;
+    g.cell *= 1.25;
   }
-  // x slowest, z fastest: contiguous index ranges are slabs across the column (see blocks)
-  auto cell_of = [&](std::size_t i, long (&c)[3]) {
-    const double q[3] = {p.x[i], p.y[i], p.z[i]};
-    for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<long>((q[d] - lo[d]) / cell), 0L, dims[d] - 1);
-    return (c[0] * dims[1] + c[1]) * dims[2] + c[2];
-  };
-  const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
-  sc.cell_start.assign(cells + 1, 0);
+  return g;
+}
+
+// 2. sort the living particles by cell (sc.cell_start: each cell's first particle after the
+// sort; sc.renumber: the new index of each old one)
+void sort_by_cell(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive, const CellGrid& g) {
+  VerletList::Scratch& sc = list.scratch;
+  const std::vector<std::uint32_t>& living = sc.living;
+  const std::size_t n_all = p.size();
+  sc.cell_start.assign(g.cells() + 1, 0);
   sc.cell_index.resize(living.size());
   for (std::size_t k = 0; k < living.size(); ++k) {
     long c[3];
-    sc.cell_index[k] = static_cast<std::uint32_t>(cell_of(living[k], c));
+    sc.cell_index[k] = static_cast<std::uint32_t>(g.cell_of(p, living[k], c));
     ++sc.cell_start[sc.cell_index[k] + 1];
   }
   std::partial_sum(sc.cell_start.begin(), sc.cell_start.end(), sc.cell_start.begin());
   sc.order.resize(living.size());
   sc.fill.assign(sc.cell_start.begin(), sc.cell_start.end() - 1);
   for (std::size_t k = 0; k < living.size(); ++k) sc.order[sc.fill[sc.cell_index[k]]++] = living[k];
-  constexpr std::uint32_t kGone = ~std::uint32_t{0};
   sc.renumber.assign(n_all, kGone);
   for (std::size_t k = 0; k < sc.order.size(); ++k) sc.renumber[sc.order[k]] = static_cast<std::uint32_t>(k);
   p.reorder(sc.order);
   alive.assign(p.size(), 1);
-  const std::size_t n = p.size();
+}
 
-  // 3. pairs i < j within r_i + r_j + skin, scanning the cells around i's; the cells are
-  // visited in increasing index order, so each owner's partners come out sorted. Particles are
-  // sorted by cell, so a partner j > i lies in i's cell or a later one: the 13 neighbour cells
-  // that come earlier (lexicographically lower offsets) are skipped.
+// 3. pairs i < j within r_i + r_j + skin, scanning the cells around i's; the cells are
+// visited in increasing index order, so each owner's partners come out sorted. Particles are
+// sorted by cell, so a partner j > i lies in i's cell or a later one: the 13 neighbour cells
+// that come earlier (lexicographically lower offsets) are skipped.
+void find_pairs(VerletList& list, const Particles& p, const CellGrid& g) {
+  const VerletList::Scratch& sc = list.scratch;
+  const std::size_t n = p.size();
   list.offset.assign(n + 1, 0);
   // room for the last build's pairs and an eighth more: a list that grows a little reallocates
   // once to a little more, not to twice its size
@@ -98,9 +120,10 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
   // particles: each of the 5 columns (dx, dy) = (0, 0), (0, 1), (1, -1), (1, 0), (1, 1) is one
   // index range (from i's own cell up in its own column), visited in the same order as cell by cell.
   constexpr long kColumns[5][2] = {{0, 0}, {0, 1}, {1, -1}, {1, 0}, {1, 1}};
+  const long* dims = g.dims;
   for (std::size_t i = 0; i < n; ++i) {
     long c[3];
-    cell_of(i, c);
+    g.cell_of(p, i, c);
     for (const auto& d : kColumns) {
       const long cx = c[0] + d[0], cy = c[1] + d[1];
       if (cy < 0 || cx >= dims[0] || cy >= dims[1]) continue;
@@ -122,9 +145,10 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
     if (!std::is_sorted(list.partner.begin() + list.offset[i], list.partner.end()))
       std::sort(list.partner.begin() + list.offset[i], list.partner.end());
   }
-  const std::size_t np = list.owner.size();
+}
 
-  // 4. blocks, cross pairs and the slots their results go through
+// 4. blocks, cross pairs and the slots their results go through
+void cut_blocks(VerletList& list, std::size_t n) {
   const int blocks = block_count(n);
   list.block_start.resize(static_cast<std::size_t>(blocks) + 1);
   for (int b = 0; b <= blocks; ++b)
@@ -148,16 +172,20 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
   }
   std::partial_sum(list.cross_in_offset.begin(), list.cross_in_offset.end(), list.cross_in_offset.begin());
   list.cross_in.resize(list.cross_pair.size());
-  sc.fill.assign(list.cross_in_offset.begin(), list.cross_in_offset.end() - 1);
+  std::vector<std::uint32_t>& fill = list.scratch.fill;
+  fill.assign(list.cross_in_offset.begin(), list.cross_in_offset.end() - 1);
   for (std::size_t s = 0; s < list.cross_pair.size(); ++s)  // slots are in owner order: stable
-    list.cross_in[sc.fill[list.partner[list.cross_pair[s]]]++] = static_cast<std::uint32_t>(s);
+    list.cross_in[fill[list.partner[list.cross_pair[s]]]++] = static_cast<std::uint32_t>(s);
+}
 
-  // 5. carry the history over
+// 5. carry the history over: the same two particles under their new numbers
+void carry_histories(VerletList& list) {
+  const VerletList::Scratch& sc = list.scratch;
+  const std::size_t np = list.owner.size();
   list.xi.assign(3 * np, 0.0);
   list.touching.assign(np, 0);
   for (const VerletList::Scratch::Held& h : sc.old) {
-    // the same two particles under their new numbers: the pair, if still in the list, is in
-    // the smaller one's row, whose partners are sorted
+    // the pair, if still in the list, is in the smaller one's row, whose partners are sorted
     std::uint32_t a = sc.renumber[h.owner], b = sc.renumber[h.partner];
     if (a == kGone || b == kGone) continue;
     if (a > b) std::swap(a, b);
@@ -168,7 +196,18 @@ SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::
     for (int d = 0; d < 3; ++d) list.xi[3 * k + d] = h.xi[d];
     list.touching[k] = 1;
   }
-  for (std::size_t i = 0; i < n; ++i) { p.x0[i] = p.x[i]; p.y0[i] = p.y[i]; p.z0[i] = p.z[i]; }
+}
+
+}  // namespace
+
+SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
+  hold_histories(list);
+  const CellGrid grid = grid_of_living(list, p, alive);
+  sort_by_cell(list, p, alive, grid);
+  find_pairs(list, p, grid);
+  cut_blocks(list, p.size());
+  carry_histories(list);
+  for (std::size_t i = 0; i < p.size(); ++i) { p.x0[i] = p.x[i]; p.y0[i] = p.y[i]; p.z0[i] = p.z[i]; }
   ++list.builds;
 }
 

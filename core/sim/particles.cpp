@@ -29,9 +29,7 @@ void permute_in_place(Array& v, const std::vector<std::uint32_t>& perm, std::vec
 }  // namespace
 
 void Particles::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
-                  &mass, &inv_mass, &inv_inertia, &work_in, &dissipated, &x0, &y0, &z0})
-    v->resize(n, 0.0);
+  for (SpacedArray<double>* v : real_arrays(*this)) v->resize(n, 0.0);
   id.resize(n, 0);
   size_class.resize(n, SizeClass::small);
   wall.resize(n * kWallSlots);
@@ -53,8 +51,7 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   for (std::size_t k = 0; k < n; ++k)
     if (!done[k]) perm.push_back(static_cast<std::uint32_t>(k));
   SpacedArray<double>& gathered = spare.gathered;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
-                  &mass, &inv_mass, &inv_inertia, &work_in, &dissipated, &x0, &y0, &z0}) {
+  for (SpacedArray<double>* v : real_arrays(*this)) {
     gathered.resize(m);
     const double* __restrict from = v->data();
     double* __restrict to = gathered.data();

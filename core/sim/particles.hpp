@@ -37,6 +37,15 @@ struct Particles {
   // used slots first and wall_live their count, anything else may leave holes below the bound
   SpacedArray<std::uint8_t> wall_live;
 
+  // The arrays of doubles above, in one list (the order the state file stores them in):
+  // resize, reorder and the state file walk it, so a new array of doubles is added here.
+  template <class Self>
+  static auto real_arrays(Self& p) {
+    return std::array{&p.x,  &p.y,  &p.z,  &p.vx, &p.vy, &p.vz,     &p.wx,   &p.wy,       &p.wz,
+                      &p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz,     &p.radius, &p.mass,   &p.inv_mass,
+                      &p.inv_inertia, &p.work_in, &p.dissipated, &p.x0, &p.y0, &p.z0};
+  }
+
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
   // Keeps the particles whose keep[i] is true, in the order given by order (a permutation of a

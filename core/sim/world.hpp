@@ -90,36 +90,54 @@ struct Guard {
 
 inline constexpr int kMaxThreads = 64;  // threads the step uses at most (more are idle)
 
+// What a pair that crosses from one block into a later one gives its two particles, kept from
+// pass B for pass C (core/sim/contact_pass.cpp): 64 bytes, one cache line.
+struct CrossResult {
+  double force_n[3];          // on the owner (the partner takes its opposite)
+  double nt[3];               // n x F_t: the torque on each is -(its radius) nt
+  double half_dissipated_j;   // each particle's half of the energy the contact dissipated
+  double half_elastic_j;      // each particle's half of the energy stored in the contact
+};
+
+// The pair constants of one neighbour list, pair k's at base[kind[k]]: when the particles come
+// in at most kMaxSpecies kinds (radius and mass, bit for bit), base is species_pairs, one entry
+// per kind of pair (species_count^2, particle i's kind species[i]) and per_pair is empty; else
+// base is per_pair, one per pair, species_count 0 (core/sim/pair_table.cpp).
+struct PairTable {
+  static constexpr int kMaxSpecies = 8;
+  std::vector<PairConstants> per_pair;        // (pairs) or empty
+  std::vector<std::uint32_t> kind;            // (pairs)
+  std::vector<std::uint8_t> species;          // (n) scratch of the build
+  std::vector<PairConstants> species_pairs;   // (species_count x species_count)
+  int species_count = 0;
+};
+
 class World {
  public:
   World(const Scene& scene, const SimulationOptions& options);
   Model model;
   State state;
   std::unique_ptr<ThreadPool> pool;
-  // results of the pairs that cross blocks (core/sim/step.cpp), (cross pairs x 8): force on the
-  // owner (3), n x F_t (3), half the dissipated and half the elastic energy
-  std::vector<double> cross_out;
+  // results of the pairs that cross blocks (core/sim/contact_pass.cpp), (cross pairs)
+  std::vector<CrossResult> cross_results;
   SpacedArray<double> elastic;        // (n) elastic energy in the particle's contacts (pairs halved)
   std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
-  // Pair constants of the list build constants_build, pair k's at base[pair_kind[k]]: when the
-  // particles come in at most kMaxSpecies kinds (radius and mass, bit for bit), base is
-  // species_pairs, one entry per kind of pair (species_count^2, particle i's kind species[i]),
-  // and pair_constants is empty; else base is pair_constants, one per pair, species_count 0.
-  std::vector<PairConstants> pair_constants;
-  std::vector<std::uint32_t> pair_kind;         // (pairs)
-  std::vector<std::uint8_t> species;            // (n) scratch of the build
-  std::vector<PairConstants> species_pairs;     // (species_count x species_count)
-  int species_count = 0;
-  static constexpr int kMaxSpecies = 8;
-  std::uint64_t constants_build = ~std::uint64_t{0};
+  PairTable pair_table;               // of the current list, built with it (rebuild_neighbours)
   // Run the generic force pass (every scene feature tested at run time) instead of the one
   // specialised for this scene: the same numbers, for benchmarks of what specialising saves.
   bool generic_step = false;
+
+ private:
+  // The work space (thread pool, neighbour list), the first forces and, for a bed that needs
+  // no settling, the vibration's start.
+  void start(const SimulationOptions& options);
 };
 
-// The stages of one step (core/sim/step.cpp), in the paper's order (Fig. 3).
-void compute_forces(World& w, Guard& guard);
+// One step (core/sim/step.cpp), in the paper's order (Fig. 3).
 void step_world(World& w);
+// Its stages that others call: the forces alone (no kick, no sieve), and a rebuild of the
+// neighbour list with the pair constants that go with it.
+void compute_forces(World& w, Guard& guard);
 void rebuild_neighbours(World& w);
 
 }  // namespace sievelab

@@ -47,16 +47,7 @@ TEST(Incline, RollsWithoutSlipAtFiveSevenths) {
   EXPECT_NEAR(std::abs(p.wy[0]) * r / v, 1.0, 0.01);
 }
 
-Scene small_bed(MeshKind kind) {
-  Scene s;
-  s.name = "hash";
-  s.mesh.kind = kind;
-  s.column.diameter_m = 0.08;
-  s.particles.small_count = 60;
-  s.particles.large_count = 120;
-  s.particles.seed = 7;
-  return s;
-}
+using test::small_bed;
 
 std::uint64_t hash_after(const Scene& s, int threads, int steps) {
   Simulation sim(s, SimulationOptions{threads, false});

@@ -17,6 +17,19 @@ inline Scene empty_scene() {
   return s;
 }
 
+// 180 spheres of the paper's two sizes (60 small, 120 large) generated in a narrow column,
+// settled on the shutter over the mesh kind given.
+inline Scene small_bed(MeshKind kind) {
+  Scene s;
+  s.name = "hash";
+  s.mesh.kind = kind;
+  s.column.diameter_m = 0.08;
+  s.particles.small_count = 60;
+  s.particles.large_count = 120;
+  s.particles.seed = 7;
+  return s;
+}
+
 inline ExplicitParticle ball(double x, double y, double z, double vx, double vy, double vz, double d) {
   ExplicitParticle p;
   p.position_m = {x, y, z};

@@ -21,3 +21,4 @@ target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FI
 add_test(NAME gui_window COMMAND gui_window_test)
 set_tests_properties(gui_window PROPERTIES LABELS gui TIMEOUT 900
                      ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
+sievelab_target_defaults(gui_tests gui_handoff_stress gui_window_test)

@@ -1,0 +1,73 @@
+// The step's bits, pinned (as Box2D's determinism test pins its EXPECTED_HASH): a short run
+// of a small settled bed on each mesh kind must give the state_hash written below, on 1 and 2
+// threads, and the generic force pass (every scene feature tested at run time) must give the
+// same bits as the pass specialised for the scene. A change that moves any bit of any
+// particle fails here; one that is meant to change the physics updates the hashes with it.
+// CI runs these in builds with the CPU clones (core/util/cpu_clones.hpp) on and off.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "core/sim/simulation.hpp"
+#include "core/sim/world.hpp"
+#include "test_scenes.hpp"
+
+namespace sievelab {
+namespace {
+
+// No mesh: the bed settles on the shutter and then drops onto a floor plane just under it (the
+// specialisation with planes).
+Scene pinned_bed_on_planes() {
+  Scene s = test::small_bed(MeshKind::none);
+  PlaneWall floor;
+  floor.point_m = {0, 0, 0.99e-3};  // the shutter's top is 1 mm above z = 0 with no mesh
+  s.plane = {floor};
+  return s;
+}
+
+constexpr int kSteps = 400;  // after settling: the bed on the mesh, vibrated
+
+std::uint64_t hash_of_run(const Scene& scene, int threads, bool generic) {
+  Simulation sim(scene, SimulationOptions{threads, false});
+  sim.world().generic_step = generic;
+  sim.settle();
+  for (int k = 0; k < kSteps; ++k) sim.step();
+  return sim.state_hash();
+}
+
+std::string hex(std::uint64_t h) {
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
+  return s;
+}
+
+// The expected hashes: a short run of each scene below (the step's bits on this scene).
+constexpr const char* kWoven = "29a507487f13299a";
+constexpr const char* kPlate = "4cda8d24749f4025";
+constexpr const char* kBead = "04b4b61b4167b36d";
+constexpr const char* kFloor = "96a1b754d100c4d7";
+constexpr const char* kPlanes = "b53b78a18341108d";
+
+void expect_pinned(const Scene& scene, const char* expected) {
+  EXPECT_EQ(hex(hash_of_run(scene, 1, false)), expected) << "1 thread";
+  EXPECT_EQ(hex(hash_of_run(scene, 2, false)), expected) << "2 threads";
+}
+
+TEST(PinnedHash, Woven) { expect_pinned(test::small_bed(MeshKind::woven), kWoven); }
+TEST(PinnedHash, Plate) { expect_pinned(test::small_bed(MeshKind::plate), kPlate); }
+TEST(PinnedHash, Bead) { expect_pinned(test::small_bed(MeshKind::bead), kBead); }
+TEST(PinnedHash, Floor) { expect_pinned(test::small_bed(MeshKind::floor), kFloor); }
+TEST(PinnedHash, PlaneWithoutMesh) { expect_pinned(pinned_bed_on_planes(), kPlanes); }
+
+// The generic pass is the yardstick of the specialised ones: the same numbers in the same
+// order, so the same pinned hash.
+TEST(GenericPass, SameBitsAsTheWovenPass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::woven), 1, true)), kWoven); }
+TEST(GenericPass, SameBitsAsThePlatePass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::plate), 1, true)), kPlate); }
+TEST(GenericPass, SameBitsAsTheBeadPass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::bead), 1, true)), kBead); }
+TEST(GenericPass, SameBitsAsTheFloorPass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::floor), 1, true)), kFloor); }
+TEST(GenericPass, SameBitsAsThePassWithPlanes) { EXPECT_EQ(hex(hash_of_run(pinned_bed_on_planes(), 1, true)), kPlanes); }
+
+}  // namespace
+}  // namespace sievelab
