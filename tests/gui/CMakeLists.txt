@@ -25,4 +25,4 @@ add_test(NAME gui_window COMMAND gui_window_test --gtest_filter=GuiWindow.*)
 add_test(NAME gui_window_features COMMAND gui_window_test --gtest_filter=GuiWindowKeys.*:GuiWindowLayout.*:GuiWindowDrop.*)
 set_tests_properties(gui_window gui_window_features PROPERTIES LABELS gui TIMEOUT 900
                      ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
-
+sievelab_target_defaults(gui_tests gui_handoff_stress gui_window_test)
