@@ -8,6 +8,7 @@ option(SIEVELAB_BUILD_GUI    "sievelab-gui window (GLFW + Dear ImGui)" ON)
 option(SIEVELAB_BUILD_TESTS  "GoogleTest suites under ctest" ON)
 option(SIEVELAB_BUILD_BENCH  "Google Benchmark executables and the peer bench" OFF)
 option(SIEVELAB_BUILD_FUZZ   "libFuzzer target for the scene parser (clang only)" OFF)
+option(SIEVELAB_BUILD_PYTHON "Python module (pybind11, NumPy), when they are found" ON)
 set(SIEVELAB_SANITIZE "" CACHE STRING "sanitizers: '' | address,undefined | thread")
 set(SIEVELAB_ARCH "" CACHE STRING "target CPU for -march ('' portable x86-64 | x86-64-v3 | native)")
 
@@ -80,6 +81,18 @@ endif()
 if(SIEVELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module links the app's scene library. Not in sanitizer builds: an extension loaded
+# into an uninstrumented python needs the sanitizer's runtime preloaded (LD_PRELOAD=libasan.so).
+if(SIEVELAB_BUILD_PYTHON)
+  if(SIEVELAB_SANITIZE)
+    message(STATUS "sievelab: sanitizer build (${SIEVELAB_SANITIZE}) - building without the Python module")
+  elseif(NOT TARGET sievelab_app_lib)
+    message(STATUS "sievelab: no app library (SIEVELAB_BUILD_APP=OFF) - building without the Python module")
+  else()
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(SIEVELAB_BUILD_BENCH)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package sievelab uses. Idempotent; needs root (or sudo).
-#   scripts/install-deps.sh            everything: core, CLI, off-screen renderer, window, tests
-#   scripts/install-deps.sh --headless core + CLI + tests only (no GLFW, no ImGui)
+#   scripts/install-deps.sh            everything: core, CLI, off-screen renderer, window, Python module, tests
+#   scripts/install-deps.sh --headless core + CLI + Python module + tests only (no GLFW, no ImGui)
 #   scripts/install-deps.sh --peers    also the peer DEM codes (LIGGGHTS, LAMMPS) for bench/cross-checks,
 #                                      clang (fuzzing) and python3-meshio (reads the VTK dumps back in a test)
 set -euo pipefail
@@ -17,7 +17,8 @@ SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
 pkgs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
-      libstb-dev libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 zlib1g-dev fonts-dejavu-core ffmpeg)
+      libstb-dev libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 zlib1g-dev fonts-dejavu-core ffmpeg
+      python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib)  # the Python module
 if [ "$headless" = 0 ]; then
   pkgs+=(libglfw3-dev libimgui-dev xvfb xauth)
 fi
