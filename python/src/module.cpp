@@ -197,10 +197,14 @@ Raises SceneError for a key refused, naming it, StabilityError for a time step a
         const double end_s = idle(self).loaded().scene.time.duration_s;
         step_while(self, [&self, end_s] { return self.run->before(end_s); });
       }, "run_until(time.duration_s): the whole run of `sievelab run`.");
-  c.def("set_vibration", [](PySimulation& self, double f, double a) { idle(self).set_vibration(f, a); },
+  c.def("set_vibration", [](PySimulation& self, double f, double a) {
+          ScriptedRun::check_vibration(f, a);
+          if (!idle(self).started()) settle(self);  // settling starts the scene's own vibration
+          self.run->set_vibration(f, a);
+        },
         "frequency_hz"_a, "amplitude_m"_a,
         "Changes the vibration from the next step, mesh position and velocity continuous; each value is "
-        "checked against its scene key's range (SceneError).");
+        "checked against its scene key's range (SceneError). Settles the bed first if not yet done.");
 
   c.def_property_readonly("sample", [](PySimulation& self) -> py::object {
         const Snapshot s = idle(self).simulation().snapshot();

@@ -76,9 +76,13 @@ void check_key_value(const char* path, double value) {
 
 }  // namespace
 
-void ScriptedRun::set_vibration(double frequency_hz, double amplitude_m) {
+void ScriptedRun::check_vibration(double frequency_hz, double amplitude_m) {
   check_key_value("vibration.frequency_hz", frequency_hz);
   check_key_value("vibration.amplitude_m", amplitude_m);
+}
+
+void ScriptedRun::set_vibration(double frequency_hz, double amplitude_m) {
+  check_vibration(frequency_hz, amplitude_m);
   sim_.set_vibration(frequency_hz, amplitude_m);
 }
 

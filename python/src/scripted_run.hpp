@@ -33,7 +33,8 @@ class ScriptedRun {
   bool before(double t_s) const;
 
   // Live vibration change, each value checked against its scene key (vibration.frequency_hz,
-  // vibration.amplitude_m). Throws SceneFileError naming the key.
+  // vibration.amplitude_m): check_vibration throws SceneFileError naming the key.
+  static void check_vibration(double frequency_hz, double amplitude_m);
   void set_vibration(double frequency_hz, double amplitude_m);
 
   // The state file of `sievelab run` (OUT/state.bin): saved for this scene's identity, so a

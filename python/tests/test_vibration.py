@@ -1,5 +1,6 @@
 """set_vibration mid-run changes the bed's motion from the next step on."""
 import numpy as np
+import pytest
 
 import sievelab
 from conftest import SMALL_BED
@@ -28,3 +29,14 @@ def test_set_vibration_mid_run_changes_the_sample():
     # the samples up to the change are the same
     ts_a, ts_b = steady.timeseries(), changed.timeseries()
     np.testing.assert_array_equal(ts_a["rel_velocity_mps"][:3], ts_b["rel_velocity_mps"][:3])
+
+
+def test_set_vibration_before_settling_settles_first_and_keeps_the_change():
+    sim = sievelab.Simulation("default", SMALL_BED, threads=1)
+    with pytest.raises(sievelab.SceneError):
+        sim.set_vibration(-1.0, 0.001)
+    assert not sim.settled  # a refused value changes nothing, not even settling
+    sim.set_vibration(28.0, 0.0)
+    assert sim.settled
+    sim.run_until(0.05)  # past the ramp (one 28 Hz period): the scene's own 1.5 mm did not come back
+    assert sim.mesh_z_m == 0.0 and sim.mesh_vz_mps == 0.0
