@@ -160,28 +160,10 @@ py::dict key_table() {
   return out;
 }
 
-void bind_simulation(py::module_& m) {
-  py::class_<PySimulation> c(m, "Simulation", R"(A scene, settled and vibrated as `sievelab run` does it.
+using SimulationClass = py::class_<PySimulation>;
 
-Simulation(scene="default", overrides=None, *, threads=0, allow_unstable=False)
-  scene: a scene file's path or a preset's name (sievelab.presets()).
-  overrides: {"section.key": value} or ["section.key=value", ...], the CLI's --set.
-  threads: 0 for all cores; results are the same bits on any count.
-Raises SceneError for a key refused, naming it, StabilityError for a time step above the critical one.)");
-  c.def(py::init([](const py::object& scene, const py::object& overrides, int threads, bool allow_unstable) {
-          const std::string name = py::str(scene).cast<std::string>();  // a str or an os.PathLike
-          LoadedScene loaded = load_scene_file(resolve_scene_argument(name), override_arguments(overrides));
-          return make_simulation(std::move(loaded), threads, allow_unstable);
-        }),
-        "scene"_a = "default", "overrides"_a = py::none(), py::kw_only(), "threads"_a = 0, "allow_unstable"_a = false);
-  c.def_static(
-      "from_toml",
-      [](const std::string& text, const py::object& overrides, const std::string& name, int threads, bool allow_unstable) {
-        return make_simulation(load_scene_text(text, name, override_arguments(overrides)), threads, allow_unstable);
-      },
-      "text"_a, "overrides"_a = py::none(), py::kw_only(), "name"_a = "<toml>", "threads"_a = 0,
-      "allow_unstable"_a = false, "A scene from TOML text (the scene file's format, docs/scene-format in DESIGN.md).");
-
+// Settling, stepping and the live vibration change.
+void bind_stepping(SimulationClass& c) {
   c.def("settle", &settle,
         "Settles the bed on the closed shutter (when the scene asks for it) and takes the sample at t = 0. "
         "Once; step() and run_until() call it first. Ctrl-C is seen when settling ends.");
@@ -206,6 +188,10 @@ Raises SceneError for a key refused, naming it, StabilityError for a time step a
         "Changes the vibration from the next step, mesh position and velocity continuous; each value is "
         "checked against its scene key's range (SceneError). Settles the bed first if not yet done.");
 
+}
+
+// The samples, the particles, the blocking map and the energy, as arrays and records; frames.
+void bind_readings(SimulationClass& c) {
   c.def_property_readonly("sample", [](PySimulation& self) -> py::object {
         const Snapshot s = idle(self).simulation().snapshot();
         return s.curve.empty() ? py::none() : py::cast(s.curve.back());
@@ -235,6 +221,17 @@ Raises SceneError for a key refused, naming it, StabilityError for a time step a
   c.def("energy", [](PySimulation& self) { return energy_dict(idle(self).simulation().energy()); },
         "The energy ledger (J) and its residual.");
 
+#if defined(SIEVELAB_HAVE_RENDER)
+  c.def("frame", [](PySimulation& self, int width, int height, const std::string& view, const std::string& colour_by,
+                    bool alpha) { return frame_image(idle(self).simulation().snapshot(), width, height, view, colour_by, alpha); },
+        "width"_a = 640, "height"_a = 480, "view"_a = "oblique", "colour_by"_a = "size", "alpha"_a = false,
+        "An off-screen frame as `sievelab run --frames` draws it: a height x width x 3 uint8 RGB image "
+        "(x 4 with alpha), row 0 at the top. view: oblique, top or side; colour_by: size, speed or height.");
+#endif
+}
+
+// State files and hashes, the scene as loaded, the scalar properties.
+void bind_state_and_properties(SimulationClass& c) {
   c.def("save_state", [](PySimulation& self, const std::filesystem::path& path) { idle(self).save_state(path); },
         "path"_a, "The whole state to a file (the format of `sievelab run`'s state.bin: either resumes the other).");
   c.def("load_state", [](PySimulation& self, const std::filesystem::path& path) { idle(self).load_state(path); },
@@ -269,13 +266,33 @@ Raises SceneError for a key refused, naming it, StabilityError for a time step a
     return "<sievelab.Simulation '" + self.run->loaded().scene.name + "': " + std::to_string(sim.particle_count()) +
            " particles, t = " + format_number(sim.time_s()) + " s>";
   });
-#if defined(SIEVELAB_HAVE_RENDER)
-  c.def("frame", [](PySimulation& self, int width, int height, const std::string& view, const std::string& colour_by,
-                    bool alpha) { return frame_image(idle(self).simulation().snapshot(), width, height, view, colour_by, alpha); },
-        "width"_a = 640, "height"_a = 480, "view"_a = "oblique", "colour_by"_a = "size", "alpha"_a = false,
-        "An off-screen frame as `sievelab run --frames` draws it: a height x width x 3 uint8 RGB image "
-        "(x 4 with alpha), row 0 at the top. view: oblique, top or side; colour_by: size, speed or height.");
-#endif
+}
+
+void bind_simulation(py::module_& m) {
+  SimulationClass c(m, "Simulation", R"(A scene, settled and vibrated as `sievelab run` does it.
+
+Simulation(scene="default", overrides=None, *, threads=0, allow_unstable=False)
+  scene: a scene file's path or a preset's name (sievelab.presets()).
+  overrides: {"section.key": value} or ["section.key=value", ...], the CLI's --set.
+  threads: 0 for all cores; results are the same bits on any count.
+Raises SceneError for a key refused, naming it, StabilityError for a time step above the critical one.)");
+  c.def(py::init([](const py::object& scene, const py::object& overrides, int threads, bool allow_unstable) {
+          const std::string name = py::str(scene).cast<std::string>();  // a str or an os.PathLike
+          LoadedScene loaded = load_scene_file(resolve_scene_argument(name), override_arguments(overrides));
+          return make_simulation(std::move(loaded), threads, allow_unstable);
+        }),
+        "scene"_a = "default", "overrides"_a = py::none(), py::kw_only(), "threads"_a = 0, "allow_unstable"_a = false);
+  c.def_static(
+      "from_toml",
+      [](const std::string& text, const py::object& overrides, const std::string& name, int threads, bool allow_unstable) {
+        return make_simulation(load_scene_text(text, name, override_arguments(overrides)), threads, allow_unstable);
+      },
+      "text"_a, "overrides"_a = py::none(), py::kw_only(), "name"_a = "<toml>", "threads"_a = 0,
+      "allow_unstable"_a = false, "A scene from TOML text (the scene file's format, docs/scene-format in DESIGN.md).");
+
+  bind_stepping(c);
+  bind_readings(c);
+  bind_state_and_properties(c);
 }
 
 }  // namespace
