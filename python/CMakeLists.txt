@@ -41,6 +41,7 @@ endif()
 # libraries, built as for the command line.
 pybind11_add_module(sievelab_python MODULE NO_EXTRAS ${SIEVELAB_PYTHON_SOURCES})
 target_link_libraries(sievelab_python PRIVATE sievelab_app_lib)
+sievelab_target_defaults(sievelab_python)
 set(SIEVELAB_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sievelab)
 set_target_properties(sievelab_python PROPERTIES OUTPUT_NAME _sievelab
                       LIBRARY_OUTPUT_DIRECTORY ${SIEVELAB_PYTHON_PACKAGE_DIR})
