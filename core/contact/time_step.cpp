@@ -1,5 +1,6 @@
 #include "core/contact/time_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -35,6 +36,18 @@ double dashpot_time_step_s(double alpha, double m_eff_kg, double r_eff_m, double
   const double d = hertz_peak_overlap_m(m_eff_kg, r_eff_m, e_star_pa, impact_speed_mps);
   const double rate = alpha * std::sqrt(k / m_eff_kg) * std::sqrt(std::sqrt(d));  // c / m*, 1/s
   return kDashpotFraction / rate;
+}
+
+CriticalTimeStep critical_time_step(double rayleigh_s, const SmallestContacts& c, double v_mps) {
+  const double r = c.radius_m, m = c.mass_kg;
+  CriticalTimeStep out;
+  const double t_pair = hertz_contact_duration_s(0.5 * m, 0.5 * r, c.particle_e_star_pa, v_mps);
+  const double t_wall = hertz_contact_duration_s(m, c.wall_r_eff_m, c.wall_e_star_pa, v_mps);
+  out.hertz_contact_s = std::min(t_pair, t_wall);
+  out.dashpot_s = std::min(dashpot_time_step_s(c.particle_alpha, 0.5 * m, 0.5 * r, c.particle_e_star_pa, v_mps),
+                           dashpot_time_step_s(c.wall_alpha, m, c.wall_r_eff_m, c.wall_e_star_pa, v_mps));
+  out.critical_s = std::min({kRayleighFraction * rayleigh_s, out.hertz_contact_s / kStepsPerContact, out.dashpot_s});
+  return out;
 }
 
 double auto_time_step_s(double critical_s) {

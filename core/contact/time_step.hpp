@@ -36,6 +36,23 @@ double dashpot_time_step_s(double alpha, double m_eff_kg, double r_eff_m, double
 double hertz_peak_overlap_m(double m_eff_kg, double r_eff_m, double e_star_pa, double impact_speed_mps);
 double hertz_peak_force_n(double m_eff_kg, double r_eff_m, double e_star_pa, double impact_speed_mps);
 
+// The contacts of the smallest particle that bound the step: with one of its own size, and with
+// the sharpest wall feature it can meet (wall_r_eff_m: its radius with a wire's or a bead's).
+struct SmallestContacts {
+  double radius_m = 0;
+  double mass_kg = 0;
+  double wall_r_eff_m = 0;
+  double particle_e_star_pa = 0, particle_alpha = 0;
+  double wall_e_star_pa = 0, wall_alpha = 0;
+};
+struct CriticalTimeStep {
+  double hertz_contact_s = 0;  // the shorter Hertz contact duration (pair, wall)
+  double dashpot_s = 0;        // the shorter dashpot step (pair, wall)
+  double critical_s = 0;       // min(kRayleighFraction rayleigh_s, hertz_contact_s / kStepsPerContact, dashpot_s)
+};
+// The one formula of the critical step: the pair contact is two smallest particles (m/2, r/2).
+CriticalTimeStep critical_time_step(double rayleigh_s, const SmallestContacts& c, double impact_speed_mps);
+
 // A round dt (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten) at or below half the
 // critical step: at least 0.42 of that half (1-2-5 alone could lose 2.5x, i.e. 2.5x the run time).
 double auto_time_step_s(double critical_s);

@@ -40,7 +40,8 @@ class Grid {  // hash grid of placed particles for the overlap test
 
 }  // namespace
 
-std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m) {
+std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m,
+                                      const std::function<void(const BedProgress&)>& on_progress) {
   Rng rng(spec.seed);
   struct Item { double d; SizeClass c; };
   std::vector<Item> small(spec.small_count, {spec.small_diameter_m, SizeClass::small});
@@ -58,7 +59,8 @@ std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double regio
   const double d_max = std::max(spec.small_diameter_m, spec.large_diameter_m);
   Grid grid(d_max);
   std::vector<BedParticle> placed;
-  placed.reserve(small.size() + large.size());
+  const std::size_t total = small.size() + large.size();
+  placed.reserve(total);
   double band_lo = base_z_m;
   for (const auto& group : groups) {
     double volume = 0;
@@ -76,11 +78,13 @@ std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double regio
         if (!grid.free(placed, x, y, z, it.d)) continue;
         placed.push_back({x, y, z, it.d, it.c});
         grid.add(placed.back(), static_cast<int>(placed.size()) - 1);
+        if (on_progress && placed.size() % kBedProgressEvery == 0) on_progress({placed.size(), total});
         break;
       }
     }
     band_lo = band_hi;
   }
+  if (on_progress) on_progress({placed.size(), placed.size()});
   return placed;
 }
 

@@ -1,6 +1,8 @@
 // The initial bed (DESIGN.md): particles placed at random without touching in the column,
 // above the closed shutter, seeded; arranged at random, small on top or small at the bottom.
 #pragma once
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "core/model/scene.hpp"
@@ -17,6 +19,15 @@ struct BedParticle {
 // (lowest allowed particle bottom), at a loose packing fraction kLoosePacking per layer.
 // Layered arrangements fill one band per size class. Same seed, same bed, on any platform.
 inline constexpr double kLoosePacking = 0.30;
-std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m);
+
+// How far the placement has come: placed of total particles.
+struct BedProgress {
+  std::size_t placed = 0;
+  std::size_t total = 0;
+};
+inline constexpr std::size_t kBedProgressEvery = 1 << 16;  // on_progress every this many particles, and at the end
+
+std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m,
+                                      const std::function<void(const BedProgress&)>& on_progress = {});
 
 }  // namespace sievelab

@@ -86,9 +86,12 @@ void check_energy(const World& w) {
   const Particles& p = w.state.particles;
   double bed_scale = 0;  // potential of each particle one radius up: the smallest energy that matters
   for (std::size_t i = 0; i < p.size(); ++i) bed_scale += p.mass[i] * std::abs(w.model.g_mps2) * p.radius[i];
-  // |work in|: a particle landing on a mesh that moves down gives energy to the mesh (work in < 0),
-  // which flowed as much as energy given to it
-  const double scale = std::abs(l.work_in_j) + l.dissipated_j + l.kinetic_j + l.elastic_j + bed_scale + 1e-12;
+  // Every term by its size: the scale measures energy that moved, in either direction. Work in
+  // is negative when a particle lands on a mesh moving down; the kinetic term holds the energy
+  // sieved particles carried away, with their potential energy relative to z = 0 (negative
+  // below it): with signs the scale could fall below zero and any residual would trip.
+  const double scale = std::abs(l.work_in_j) + std::abs(l.dissipated_j) + std::abs(l.kinetic_j) +
+                       std::abs(l.elastic_j) + bed_scale + 1e-12;
   const double residual = l.residual_j();
   if (!(residual <= kEnergyGrowthLimit * scale)) {
     std::ostringstream os;

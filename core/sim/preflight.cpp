@@ -127,6 +127,29 @@ void wall_overlaps(const World& w, Overlaps& out) {
   }
 }
 
+// The radius of the mesh's sharpest feature (a wire, a bead); 0 for a flat wall.
+double sharpest_feature_radius_m(const MeshGeometry& mesh) {
+  if (mesh.kind == MeshKind::woven) return 0.5 * mesh.wire_m;
+  if (mesh.kind == MeshKind::bead) return 0.5 * mesh.bead_diameter_m;
+  return 0;
+}
+
+// The smallest particle's contacts for the critical step (a flat wall is taken as a sphere of
+// its radius, as the step's estimate always has).
+SmallestContacts smallest_contacts(const Model& m, double radius_m, double mass_kg) {
+  const double feature = sharpest_feature_radius_m(m.mesh);
+  const double feature_r = feature > 0 ? feature : radius_m;
+  SmallestContacts c;
+  c.radius_m = radius_m;
+  c.mass_kg = mass_kg;
+  c.wall_r_eff_m = radius_m * feature_r / (radius_m + feature_r);
+  c.particle_e_star_pa = m.particle_law.e_star_pa;
+  c.particle_alpha = m.particle_law.alpha;
+  c.wall_e_star_pa = m.wall_law.e_star_pa;
+  c.wall_alpha = m.wall_law.alpha;
+  return c;
+}
+
 // The worst elastic impact of the scene at speed v: each of the smallest and the largest
 // particle on one of its own size, on the other size, and on the mesh's sharpest feature.
 struct WorstImpact {
@@ -142,10 +165,10 @@ WorstImpact worst_impact(const World& w, double v_mps) {
   const Particles& p = w.state.particles;
   const auto [lo, hi] = std::minmax_element(p.radius.begin(), p.radius.end());
   const std::size_t i_small = lo - p.radius.begin(), i_large = hi - p.radius.begin();
-  double feature_r = 0;  // 0: flat
+  const double feature_r = sharpest_feature_radius_m(m.mesh);  // 0: flat
   std::string feature = "a flat wall";
-  if (m.mesh.kind == MeshKind::woven) feature_r = 0.5 * m.mesh.wire_m, feature = "a wire of the mesh";
-  if (m.mesh.kind == MeshKind::bead) feature_r = 0.5 * m.mesh.bead_diameter_m, feature = "a bead of the mesh";
+  if (m.mesh.kind == MeshKind::woven) feature = "a wire of the mesh";
+  if (m.mesh.kind == MeshKind::bead) feature = "a bead of the mesh";
   WorstImpact worst;
   auto consider = [&](double ratio, double overlap, double d, bool wall, const std::string& partner) {
     if (ratio > worst.ratio) worst = {ratio, overlap, d, wall, partner};
@@ -189,21 +212,36 @@ void note_size_classes(World& w) {
                                "it passes is " + mm(passing) + "): the residue stays 1");
 }
 
-}  // namespace
-
-void preflight(World& w, const SimulationOptions& options) {
+// Stage 0. A bed that settles falls onto the closed shutter: with too little gravity it cannot
+// reach it within the settling limit (Simulation::settle), and with none it never would.
+void check_settling_possible(const World& w) {
   const Model& m = w.model;
-  const Particles& p = w.state.particles;
-  if (p.size() == 0) return;
-  const double limit = m.overlap_limit;
+  if (!w.state.shutter_closed) return;
+  double z_top = 0;  // the settle loop's own fall estimate: from the top of the bed, z = g t^2 / 2
+  for (double z : w.state.particles.z) z_top = std::max(z_top, z);
+  const double g = m.g_mps2;
+  const double fall_s = g > 0 ? std::sqrt(2 * z_top / g) : INFINITY;
+  if (fall_s < kSettleMaxS) return;
+  const double g_min = 2 * z_top / (kSettleMaxS * kSettleMaxS);
+  std::ostringstream os;
+  os << "gravity.g_mps2 = " << num(g) << " m/s2 with particles.settle = true: the generated bed settles by "
+     << "falling onto the closed shutter, and its top (" << mm(z_top) << " up) ";
+  if (g > 0) os << "would take " << num(fall_s) << " s to fall, beyond the " << num(kSettleMaxS) << " s settling may take";
+  else os << "never falls without gravity";
+  os << "; set particles.settle = false to start the bed as placed (unsettled), or gravity.g_mps2 of at least "
+     << num(nice_above(4 * g_min)) << " (9.81 on Earth)";
+  throw SceneError("gravity.g_mps2", os.str());
+}
 
-  // 2. explicit particles placed overlapping (a generated bed is placed without touching)
+// Stage 2. Explicit particles placed overlapping beyond the guard are refused (a generated bed is
+// placed without touching); returns the largest speed that the overlaps within it release.
+double check_placement(const World& w) {
+  const double limit = w.model.overlap_limit;
   Overlaps overlaps;
   overlaps.limit = limit;
-  if (!m.scene.particle.empty()) {
-    pair_overlaps(w, overlaps);
-    wall_overlaps(w, overlaps);
-  }
+  if (w.model.scene.particle.empty()) return 0;
+  pair_overlaps(w, overlaps);
+  wall_overlaps(w, overlaps);
   double release_mps = overlaps.release_mps;
   for (const Overlap& o : overlaps.beyond) {
     if (o.ratio > limit) {
@@ -224,63 +262,94 @@ void preflight(World& w, const SimulationOptions& options) {
     }
     release_mps = std::max(release_mps, o.release_mps);
   }
+  return release_mps;
+}
 
-  // 3. what the overlaps within the guard release must still be resolved by the step
+// Stage 3. What the overlaps within the guard release must still be resolved by the step.
+void check_release_resolved(World& w, const SimulationOptions& options, double release_mps) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  if (!(release_mps > 0)) return;
   const TimeStepReport& ts = m.time_step;
   const double v_mps = ts.impact_speed_mps + release_mps;
-  if (release_mps > 0) {
-    const Particles& q = p;
-    const std::size_t i_small = std::min_element(q.radius.begin(), q.radius.end()) - q.radius.begin();
-    const double r = q.radius[i_small], mass = q.mass[i_small];
-    double feature_r = r;
-    if (m.mesh.kind == MeshKind::woven) feature_r = 0.5 * m.mesh.wire_m;
-    if (m.mesh.kind == MeshKind::bead) feature_r = 0.5 * m.mesh.bead_diameter_m;
-    const double t_pair = hertz_contact_duration_s(0.5 * mass, 0.5 * r, m.particle_law.e_star_pa, v_mps);
-    const double t_wall = hertz_contact_duration_s(mass, r * feature_r / (r + feature_r), m.wall_law.e_star_pa, v_mps);
-    const double t_dashpot =
-        std::min(dashpot_time_step_s(m.particle_law.alpha, 0.5 * mass, 0.5 * r, m.particle_law.e_star_pa, v_mps),
-                 dashpot_time_step_s(m.wall_law.alpha, mass, r * feature_r / (r + feature_r), m.wall_law.e_star_pa, v_mps));
-    const double critical =
-        std::min({kRayleighFraction * ts.rayleigh_s, std::min(t_pair, t_wall) / kStepsPerContact, t_dashpot});
-    if (m.dt_s > critical) {
-      std::ostringstream os;
-      os << "the overlaps of the particles as placed release up to " << num(release_mps)
-         << " m/s; at " << num(v_mps) << " m/s the shortest Hertz contact lasts " << num(std::min(t_pair, t_wall))
-         << " s, too short for time.dt_s = " << num(m.dt_s) << " s (" << kStepsPerContact
-         << " steps per contact, and the dashpot resolved); a safe choice is time.dt_s = " << num(auto_time_step_s(critical))
-         << ", or place the particles without overlap";
-      if (!options.allow_unstable) throw StabilityError(os.str() + ", or pass --allow-unstable", 0, -1);
-      w.state.warnings.push_back("running with an unstable time step: " + os.str());
-    }
-  }
+  const std::size_t i_small = std::min_element(p.radius.begin(), p.radius.end()) - p.radius.begin();
+  const CriticalTimeStep step =
+      critical_time_step(ts.rayleigh_s, smallest_contacts(m, p.radius[i_small], p.mass[i_small]), v_mps);
+  if (m.dt_s <= step.critical_s) return;
+  std::ostringstream os;
+  os << "the overlaps of the particles as placed release up to " << num(release_mps)
+     << " m/s; at " << num(v_mps) << " m/s the shortest Hertz contact lasts " << num(step.hertz_contact_s)
+     << " s, too short for time.dt_s = " << num(m.dt_s) << " s (" << kStepsPerContact
+     << " steps per contact, and the dashpot resolved); a safe choice is time.dt_s = "
+     << num(auto_time_step_s(step.critical_s)) << ", or place the particles without overlap";
+  if (!options.allow_unstable) throw StabilityError(os.str() + ", or pass --allow-unstable", 0, -1);
+  w.state.warnings.push_back("running with an unstable time step: " + os.str());
+}
 
-  // 1. too soft for the impacts: the guard would stop the run at the first hard impact
+// Stage 1. Too soft for the impacts: the guard would stop the run at the first hard impact.
+void check_stiffness(World& w, const SimulationOptions& options, double v_mps, double release_mps) {
+  const Model& m = w.model;
+  const double limit = m.overlap_limit;
   const WorstImpact worst = worst_impact(w, v_mps);
-  if (worst.ratio > limit) {
-    const double target = kPreflightMargin * limit;
-    const double modulus_factor = std::pow(worst.ratio / target, 2.5);  // overlap ~ E*^(-2/5)
-    const double v_ok = v_mps * std::pow(target / worst.ratio, 1.25);   // overlap ~ v^(4/5)
-    // the wall's E* depends on both moduli: scaling both scales it, the wall's alone may not suffice
-    const std::string key = "material.youngs_modulus_pa";
-    const double modulus = m.scene.material.youngs_modulus_pa;
-    std::ostringstream os;
-    os << key << " = " << num(modulus) << " Pa";
-    if (worst.on_wall && !m.scene.wall.rigid) os << " (wall.youngs_modulus_pa = " << num(m.scene.wall.youngs_modulus_pa) << " Pa)";
-    os << " is too soft for this scene's impacts: a " << mm(worst.diameter_m)
-       << " particle meeting " << worst.partner << " at " << num(v_mps)
-       << " m/s (the largest impact speed expected: the fall from the top of the bed plus twice the mesh's "
-          "peak speed 2 pi F A";
-    if (release_mps > 0) os << ", plus " << num(release_mps) << " m/s from the initial overlaps";
-    os << ") would overlap by " << mm(worst.overlap_m) << ", " << percent(worst.ratio)
-       << " of its radius, beyond the overlap guard (" << percent(limit) << ", a run stops there). " << key << " = "
-       << num(nice_above(modulus * modulus_factor));
-    if (!m.scene.wall.rigid)
-      os << " and wall.youngs_modulus_pa = " << num(nice_above(m.scene.wall.youngs_modulus_pa * modulus_factor));
-    os << ", or impacts below " << num(v_ok) << " m/s (a smaller vibration.amplitude_m or frequency_hz), "
-       << "would keep it within " << percent(target);
-    if (!options.allow_unstable) throw SceneError(key, os.str() + "; or pass --allow-unstable to run it anyway");
-    w.state.warnings.push_back("contacts deeper than the overlap guard expected: " + os.str());
+  if (worst.ratio <= limit) return;
+  const double target = kPreflightMargin * limit;
+  const double modulus_factor = std::pow(worst.ratio / target, 2.5);  // overlap ~ E*^(-2/5)
+  const double v_ok = v_mps * std::pow(target / worst.ratio, 1.25);   // overlap ~ v^(4/5)
+  // the wall's E* depends on both moduli: scaling both scales it, the wall's alone may not suffice
+  const std::string key = "material.youngs_modulus_pa";
+  const double modulus = m.scene.material.youngs_modulus_pa;
+  std::ostringstream os;
+  os << key << " = " << num(modulus) << " Pa";
+  if (worst.on_wall && !m.scene.wall.rigid) os << " (wall.youngs_modulus_pa = " << num(m.scene.wall.youngs_modulus_pa) << " Pa)";
+  os << " is too soft for this scene's impacts: a " << mm(worst.diameter_m)
+     << " particle meeting " << worst.partner << " at " << num(v_mps)
+     << " m/s (the largest impact speed expected: the fall from the top of the bed plus twice the mesh's "
+        "peak speed 2 pi F A";
+  if (release_mps > 0) os << ", plus " << num(release_mps) << " m/s from the initial overlaps";
+  os << ") would overlap by " << mm(worst.overlap_m) << ", " << percent(worst.ratio)
+     << " of its radius, beyond the overlap guard (" << percent(limit) << ", a run stops there). " << key << " = "
+     << num(nice_above(modulus * modulus_factor));
+  if (!m.scene.wall.rigid)
+    os << " and wall.youngs_modulus_pa = " << num(nice_above(m.scene.wall.youngs_modulus_pa * modulus_factor));
+  os << ", or impacts below " << num(v_ok) << " m/s (a smaller vibration.amplitude_m or frequency_hz), "
+     << "would keep it within " << percent(target);
+  if (!options.allow_unstable) throw SceneError(key, os.str() + "; or pass --allow-unstable to run it anyway");
+  w.state.warnings.push_back("contacts deeper than the overlap guard expected: " + os.str());
+}
+
+}  // namespace
+
+TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_height_m) {
+  TimeStepReport ts;
+  const Scene& sc = m.scene;
+  double r_min = 1e300, v_max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    r_min = std::min(r_min, p.radius[i]);
+    v_max = std::max(v_max, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
   }
+  if (p.size() == 0) r_min = 0.5 * std::min(sc.particles.small_diameter_m, sc.particles.large_diameter_m);
+  const double vib = 2 * M_PI * sc.vibration.frequency_hz * sc.vibration.amplitude_m;
+  // worst case: a particle falling from the top of the bed meets the mesh moving up at full speed
+  ts.impact_speed_mps = v_max + std::sqrt(2 * std::abs(m.g_mps2) * std::max(0.0, fall_height_m)) + 2 * vib;
+  ts.impact_speed_mps = std::max(ts.impact_speed_mps, 0.01);
+  ts.rayleigh_s = rayleigh_time_step_s(r_min, sc.material.density_kgpm3, sc.material.youngs_modulus_pa,
+                                       sc.material.poisson_ratio);
+  const double mass = sc.material.density_kgpm3 * (4.0 / 3.0) * M_PI * r_min * r_min * r_min;
+  const CriticalTimeStep step = critical_time_step(ts.rayleigh_s, smallest_contacts(m, r_min, mass), ts.impact_speed_mps);
+  ts.hertz_contact_s = step.hertz_contact_s;
+  ts.dashpot_s = step.dashpot_s;
+  ts.critical_s = step.critical_s;
+  ts.dt_auto = sc.time.dt_auto;
+  ts.dt_s = sc.time.dt_auto ? auto_time_step_s(ts.critical_s) : sc.time.dt_s;
+  return ts;
+}
+
+void preflight(World& w, const SimulationOptions& options) {
+  if (w.state.particles.size() == 0) return;
+  check_settling_possible(w);
+  const double release_mps = check_placement(w);
+  check_release_resolved(w, options, release_mps);
+  check_stiffness(w, options, w.model.time_step.impact_speed_mps + release_mps, release_mps);
   note_size_classes(w);
 }
 

@@ -14,10 +14,31 @@
 namespace sievelab {
 
 namespace {
-// Settling ends when no particle moves faster than this, checked every kSettleCheckSteps.
-constexpr double kSettleSpeedMps = 0.01;
-constexpr int kSettleCheckSteps = 200;
-constexpr double kSettleMaxS = 5.0;
+double fastest_speed2(const Particles& p) {  // m^2/s^2
+  double v2max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    v2max = std::max(v2max, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+  return v2max;
+}
+
+// The step bounds of settling. The cap is a number of steps of simulated time, whatever the
+// gravity; the minimum (the free fall from the top of the bed, z = g t^2 / 2) never exceeds it
+// and is computed in floating point first (for a tiny g it is beyond any integer).
+SettleProgress settle_limits(const World& w) {
+  SettleProgress l;
+  const double dt = w.model.dt_s;
+  l.dt_s = dt;
+  l.max_s = kSettleMaxS;
+  l.max_steps = static_cast<std::uint64_t>(kSettleMaxS / dt);
+  l.check_steps = kSettleCheckSteps;
+  l.rest_speed_mps = kSettleRestSpeedMps;
+  double z_top = 0;
+  for (double z : w.state.particles.z) z_top = std::max(z_top, z);
+  const double g = w.model.g_mps2;
+  const double fall_steps = g > 0 ? std::sqrt(2 * z_top / g) / dt : INFINITY;
+  l.min_steps = fall_steps < static_cast<double>(l.max_steps) ? static_cast<std::uint64_t>(fall_steps) : l.max_steps;
+  return l;
+}
 
 // The end of settling: the vibration starts at t = 0, from a state whose forces and energy
 // ledger are those of t = 0 (the mesh's velocity there enters the wall dashpots).
@@ -29,8 +50,8 @@ void start_vibration(World& w) {
 
 }  // namespace
 
-Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
-    : world_(std::make_unique<World>(scene, options)) {}
+Simulation::Simulation(const Scene& scene, const SimulationOptions& options, const BedProgressCallback& on_bed_progress)
+    : world_(std::make_unique<World>(scene, options, on_bed_progress)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
@@ -41,27 +62,23 @@ std::vector<std::string> Simulation::warnings() const { return world_->state.war
 World& Simulation::world() { return *world_; }
 const World& Simulation::world() const { return *world_; }
 
-void Simulation::settle() {
+bool Simulation::settle(const SettleCallback& on_progress) {
   World& w = *world_;
   State& s = w.state;
-  if (s.settled) return;
-  const double dt = w.model.dt_s;
-  const auto max_steps = static_cast<std::uint64_t>(kSettleMaxS / dt);
-  // at least the time to fall from the top of the bed
-  double z_top = 0;
-  for (double z : s.particles.z) z_top = std::max(z_top, z);
-  const auto min_steps = static_cast<std::uint64_t>(std::sqrt(2 * std::max(z_top, 0.0) / std::max(w.model.g_mps2, 1e-9)) / dt);
+  if (s.settled) return true;
+  SettleProgress progress = settle_limits(w);
   for (;;) {
+    progress.steps = s.settle_steps;
+    if (on_progress && !on_progress(progress)) return false;
     step_world(w);
-    if (s.settle_steps < min_steps || s.settle_steps % kSettleCheckSteps) continue;
-    double v2max = 0;
-    const Particles& p = s.particles;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      v2max = std::max(v2max, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
-    if (v2max < kSettleSpeedMps * kSettleSpeedMps) break;
-    if (s.settle_steps >= max_steps) {
+    if (s.settle_steps % kSettleCheckSteps) continue;
+    const double v2max = fastest_speed2(s.particles);
+    progress.fastest_mps = std::sqrt(v2max);
+    if (s.settle_steps < progress.min_steps) continue;
+    if (v2max < kSettleRestSpeedMps * kSettleRestSpeedMps) break;
+    if (s.settle_steps >= progress.max_steps) {
       s.warnings.push_back("settling did not come to rest within " + std::to_string(kSettleMaxS) +
-                           " s (fastest particle " + std::to_string(std::sqrt(v2max)) + " m/s); started anyway");
+                           " s (fastest particle " + std::to_string(progress.fastest_mps) + " m/s); started anyway");
       break;
     }
   }
@@ -73,6 +90,7 @@ void Simulation::settle() {
   s.t_s = 0;
   s.step = 0;
   start_vibration(w);
+  return true;
 }
 
 bool Simulation::settled() const { return world_->state.settled; }

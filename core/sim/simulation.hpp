@@ -3,12 +3,14 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/model/scene.hpp"
+#include "core/sim/bed.hpp"
 #include "core/sim/snapshot.hpp"
 
 namespace sievelab {
@@ -58,10 +60,33 @@ struct EnergyLedger {
   double residual_j() const { return kinetic_j + potential_j + elastic_j - initial_j - work_in_j + dissipated_j; }
 };
 
+// Settling (Simulation::settle): at rest when no particle moves faster than kSettleRestSpeedMps,
+// checked every kSettleCheckSteps; never longer than kSettleMaxS of simulated settling.
+inline constexpr double kSettleRestSpeedMps = 0.01;
+inline constexpr int kSettleCheckSteps = 200;
+inline constexpr double kSettleMaxS = 5.0;
+
+// How far settling has come (Simulation::settle). Settling ends at the first check (every
+// check_steps steps, from min_steps on) at which no particle moves faster than rest_speed_mps,
+// and at max_steps (max_s of simulated settling) in any case.
+struct SettleProgress {
+  std::uint64_t steps = 0;          // settling steps so far
+  std::uint64_t min_steps = 0;      // the fall from the top of the bed onto the shutter: rest is not checked before
+  std::uint64_t max_steps = 0;      // the cap
+  std::uint64_t check_steps = 0;    // the fastest speed is measured every this many steps
+  double dt_s = 0;
+  double max_s = 0;                 // the cap in simulated seconds (max_steps dt)
+  double fastest_mps = -1;          // fastest particle at the last check; < 0 before the first
+  double rest_speed_mps = 0;        // at rest below this
+};
+using SettleCallback = std::function<bool(const SettleProgress&)>;
+
 struct SimulationOptions {
   int threads = 0;               // 0: all cores
   bool allow_unstable = false;   // run a dt above the critical step anyway (with a warning)
 };
+// Called while a generated bed is placed (every kBedProgressEvery particles and at the end).
+using BedProgressCallback = std::function<void(const BedProgress&)>;
 
 class World;  // the model, the state and the work space (core/sim/world.hpp)
 
@@ -69,7 +94,9 @@ class Simulation {
  public:
   // Builds the bed and checks dt against the critical step. Throws SceneError for a scene
   // the physics cannot run, StabilityError for a dt above the critical step (unless allowed).
-  Simulation(const Scene& scene, const SimulationOptions& options);
+  // on_bed_progress (may be empty): progress of placing a generated bed, which takes seconds
+  // for millions of particles (building cannot be cancelled from it).
+  Simulation(const Scene& scene, const SimulationOptions& options, const BedProgressCallback& on_bed_progress = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -80,7 +107,13 @@ class Simulation {
 
   // Generated bed with particles.settle: fall onto the closed shutter until at rest, then
   // open it. Simulated time stays at 0 (settling happens before t = 0). No-op otherwise.
-  void settle();
+  // Bounded: at most SettleProgress::max_steps (5 s of simulated settling) for any gravity (a
+  // scene whose bed cannot fall onto the shutter within that is refused when it is built).
+  // on_progress (may be empty) is called before every settling step; when it returns false,
+  // settling stops there and settle returns false: the bed stays unsettled, and a later
+  // settle() goes on from where it stopped (the same bits as one uninterrupted settle).
+  // Returns true when the bed is settled.
+  bool settle(const SettleCallback& on_progress = {});
   bool settled() const;
   // A settled bed at t = 0 (settled, no step since) starts over with another vibration:
   // exactly what settle() would have ended with for it, since settling never moves the mesh.

@@ -30,42 +30,9 @@ void add_particle(Particles& p, std::size_t i, std::uint32_t id, const Vec3& x, 
   p.size_class[i] = cls;
 }
 
-// The critical step: Rayleigh of the smallest particle, Hertz duration of the shortest impact.
-TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_height_m) {
-  TimeStepReport ts;
-  const Scene& sc = m.scene;
-  double r_min = 1e300, v_max = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    r_min = std::min(r_min, p.radius[i]);
-    v_max = std::max(v_max, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
-  }
-  if (p.size() == 0) r_min = 0.5 * std::min(sc.particles.small_diameter_m, sc.particles.large_diameter_m);
-  const double vib = 2 * M_PI * sc.vibration.frequency_hz * sc.vibration.amplitude_m;
-  // worst case: a particle falling from the top of the bed meets the mesh moving up at full speed
-  ts.impact_speed_mps = v_max + std::sqrt(2 * std::abs(m.g_mps2) * std::max(0.0, fall_height_m)) + 2 * vib;
-  ts.impact_speed_mps = std::max(ts.impact_speed_mps, 0.01);
-  ts.rayleigh_s = rayleigh_time_step_s(r_min, sc.material.density_kgpm3, sc.material.youngs_modulus_pa,
-                                       sc.material.poisson_ratio);
-  const double mass = sc.material.density_kgpm3 * (4.0 / 3.0) * M_PI * r_min * r_min * r_min;
-  // smallest pair, and the smallest particle on the sharpest wall feature (a wire or a bead)
-  double feature_r = r_min;
-  if (m.mesh.kind == MeshKind::woven) feature_r = 0.5 * m.mesh.wire_m;
-  if (m.mesh.kind == MeshKind::bead) feature_r = 0.5 * m.mesh.bead_diameter_m;
-  const double wall_r_eff = r_min * feature_r / (r_min + feature_r);
-  const double t_pair = hertz_contact_duration_s(0.5 * mass, 0.5 * r_min, m.particle_law.e_star_pa, ts.impact_speed_mps);
-  const double t_wall = hertz_contact_duration_s(mass, wall_r_eff, m.wall_law.e_star_pa, ts.impact_speed_mps);
-  ts.hertz_contact_s = std::min(t_pair, t_wall);
-  ts.dashpot_s = std::min(dashpot_time_step_s(m.particle_law.alpha, 0.5 * mass, 0.5 * r_min, m.particle_law.e_star_pa, ts.impact_speed_mps),
-                          dashpot_time_step_s(m.wall_law.alpha, mass, wall_r_eff, m.wall_law.e_star_pa, ts.impact_speed_mps));
-  ts.critical_s = std::min({kRayleighFraction * ts.rayleigh_s, ts.hertz_contact_s / kStepsPerContact, ts.dashpot_s});
-  ts.dt_auto = sc.time.dt_auto;
-  ts.dt_s = sc.time.dt_auto ? auto_time_step_s(ts.critical_s) : sc.time.dt_s;
-  return ts;
-}
-
 }  // namespace
 
-World::World(const Scene& scene, const SimulationOptions& options) {
+World::World(const Scene& scene, const SimulationOptions& options, const BedProgressCallback& on_bed_progress) {
   Model& m = model;
   m.scene = scene;
   m.g_mps2 = scene.gravity.g_mps2;
@@ -92,7 +59,11 @@ World::World(const Scene& scene, const SimulationOptions& options) {
     Plane pl;
     pl.point = Vec3(pw.point_m[0], pw.point_m[1], pw.point_m[2]);
     pl.normal = Vec3(pw.normal[0], pw.normal[1], pw.normal[2]);
-    if (pl.normal.norm() == 0) throw SceneError("plane.normal", "a [[plane]] has a zero normal");
+    // scaled first: a length whose square under- or overflows (1e-300, 1e300) is still a direction
+    const double scale = pl.normal.cwiseAbs().maxCoeff();
+    if (!(scale > 0) || !std::isfinite(scale))
+      throw SceneError("plane[" + std::to_string(m.planes.size()) + "].normal", "a [[plane]] normal must be a non-zero finite vector");
+    if (!std::isnormal(pl.normal.squaredNorm())) pl.normal /= scale;
     pl.normal.normalize();
     m.planes.push_back(pl);
   }
@@ -130,7 +101,7 @@ World::World(const Scene& scene, const SimulationOptions& options) {
     if (region <= r_max)
       throw SceneError("column.diameter_m", "the column is too narrow for the particles");
     const double base = m.shutter_z_m + 1e-4;
-    const auto bed = generate_bed(scene.particles, region, base);
+    const auto bed = generate_bed(scene.particles, region, base, on_bed_progress);
     p.resize(bed.size());
     for (std::size_t i = 0; i < bed.size(); ++i) {
       add_particle(p, i, static_cast<std::uint32_t>(i), Vec3(bed[i].x_m, bed[i].y_m, bed[i].z_m), Vec3::Zero(),

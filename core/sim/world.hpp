@@ -92,7 +92,7 @@ inline constexpr int kMaxThreads = 64;  // threads the step uses at most (more a
 
 class World {
  public:
-  World(const Scene& scene, const SimulationOptions& options);
+  World(const Scene& scene, const SimulationOptions& options, const BedProgressCallback& on_bed_progress = {});
   Model model;
   State state;
   std::unique_ptr<ThreadPool> pool;

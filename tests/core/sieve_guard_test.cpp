@@ -35,6 +35,21 @@ TEST(SieveGuard, SphereLandingOnAVibratingWovenMeshIsNotStopped) {
   EXPECT_NO_THROW(sim.run_until(0.5));
 }
 
+// A sphere placed below the mesh is sieved at once and carries its energy away: kinetic plus
+// potential relative to z = 0, negative below the mesh. That carried energy is booked with the
+// kinetic term; counted with its sign in the guard's "energy that flowed" it made the scale
+// negative, and the first check (step 1000) stopped the run as "energy grew with no source"
+// although nothing but the removal had happened. Every term of the scale counts by its size.
+TEST(SieveGuard, ASphereSievedBelowTheMeshIsNotAFalseStop) {
+  Scene s = test::still_mesh(MeshKind::woven);
+  const MeshGeometry g = test::geometry_of(s);
+  s.particle.push_back(test::ball(0, 0, g.bottom_z_m - 0.05, 0, 0, 0, 10.5e-3));
+  Simulation sim(s, SimulationOptions{1, false});
+  EXPECT_NO_THROW(sim.run_until(0.03));  // three checks of the energy guard
+  EXPECT_EQ(sim.particle_count(), 0);
+  EXPECT_LT(sim.energy().kinetic_j, 0) << "the energy carried away (booked as kinetic) is negative here";
+}
+
 // A 10.5 mm sphere dropped from 5 mm at 0.3 m/s down (and vx across), on the still floor, for
 // 0.5 s at dt = 2.5e-6 s: several bounces, then rolling. The residual (now - initial) - work
 // + dissipated must be below 0.5 % of the dissipated energy: the frictionless bounce closes to

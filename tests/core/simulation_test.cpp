@@ -95,6 +95,55 @@ TEST(Settle, BedComesToRestAndStartsAtZero) {
   EXPECT_LT(vmax, 0.011);
 }
 
+// Settling reports its progress before every step, and stops when asked: the bed stays
+// unsettled, and settling again goes on from there to the same bits as one uninterrupted settle.
+TEST(Settle, StopsWhenAskedAndGoesOnToTheSameBed) {
+  const Scene s = small_bed(MeshKind::woven);
+  Simulation whole(s, SimulationOptions{1, false});
+  std::uint64_t calls = 0;
+  SettleProgress last;
+  EXPECT_TRUE(whole.settle([&](const SettleProgress& p) { ++calls, last = p; return true; }));
+  EXPECT_EQ(calls, last.steps + 1);  // before every step, from step 0
+  EXPECT_GE(last.fastest_mps, 0.0);
+  EXPECT_LT(last.fastest_mps, 0.2) << "within one check of coming to rest (below 1 cm/s)";
+  EXPECT_EQ(last.rest_speed_mps, kSettleRestSpeedMps);
+  EXPECT_EQ(last.max_steps, static_cast<std::uint64_t>(kSettleMaxS / last.dt_s));
+  EXPECT_LT(last.min_steps, last.steps);
+  EXPECT_GE(last.steps, last.min_steps);
+
+  Simulation stopped(s, SimulationOptions{1, false});
+  EXPECT_FALSE(stopped.settle([](const SettleProgress& p) { return p.steps < 1000; }));
+  EXPECT_FALSE(stopped.settled());
+  EXPECT_EQ(stopped.world().state.settle_steps, 1000u);
+  EXPECT_TRUE(stopped.settle());
+  EXPECT_EQ(stopped.state_hash(), whole.state_hash());
+}
+
+// A bed that cannot fall onto the closed shutter within the settling limit (kSettleMaxS of
+// simulated settling) is refused when it is built, naming gravity and particles.settle: at g = 0
+// it would never come down, and a tiny g has a fall longer than the limit (at g = 1e-9 the
+// settle loop once computed 1e8 s of steps before it checked any limit, and hung).
+TEST(Settle, ABedThatCannotSettleIsRefusedUpFront) {
+  for (double g : {0.0, 1e-9, 1e-3}) {
+    Scene s = small_bed(MeshKind::woven);
+    s.gravity.g_mps2 = g;
+    try {
+      Simulation sim(s, SimulationOptions{1, false});
+      ADD_FAILURE() << "g = " << g << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.key(), "gravity.g_mps2");
+      EXPECT_NE(std::string(e.what()).find("particles.settle = false"), std::string::npos) << e.what();
+    }
+    s.particles.settle = false;  // the alternative the message names runs
+    Simulation sim(s, SimulationOptions{1, false});
+    EXPECT_TRUE(sim.settled());
+  }
+  Scene weak = small_bed(MeshKind::woven);
+  weak.gravity.g_mps2 = 0.5;  // falls within the limit: accepted, and the step cap still holds
+  Simulation sim(weak, SimulationOptions{1, false});
+  EXPECT_FALSE(sim.settled());
+}
+
 // A settled bed restarted with another vibration (what the settled-bed cache does with a bed
 // settled for other settings) steps on exactly as the bed settled for that vibration: settling
 // never moves the mesh, and the forces of t = 0 (the mesh's velocity in the wall dashpots) are
