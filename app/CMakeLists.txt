@@ -28,6 +28,7 @@ add_library(sievelab_app_lib STATIC
   outputs/csv_outputs.cpp
   outputs/summary_json.cpp
   outputs/progress.cpp
+  outputs/settle_progress.cpp
   outputs/frame_hook.cpp
   outputs/vtk_geometry.cpp
   outputs/vtk_writer.cpp
@@ -37,6 +38,7 @@ add_library(sievelab_app_lib STATIC
   commands/run_command.cpp
   commands/run_resume.cpp
   commands/info_commands.cpp
+  commands/preflight_report.cpp
   commands/converge_study.cpp
   commands/converge_command.cpp
   # sweep: grids of runs and their aggregate

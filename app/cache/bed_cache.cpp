@@ -71,7 +71,7 @@ fs::path BedCache::entry(const std::string& key) const {
   return dir_ / (format_hex64(h.get()) + ".bed");
 }
 
-bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key) const {
+bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key, std::string& note) const {
   const fs::path path = entry(key);
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
@@ -79,6 +79,17 @@ bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key)
     sim.load_state(path, key);
   } catch (const StateFileError&) {
     return false;  // another version, damaged, a hash collision: settle again, write it anew
+  }
+  // a whole file with its checksum can still hold a bed no run should start from (edited, or
+  // written by a faulty build): the guards of a run, before its first step
+  if (const std::string fault = sim.state_fault(); !fault.empty()) {
+    fs::remove(path, ec);
+    note = "the settled bed from the cache (" + path.string() + ") failed a guard: " + fault +
+           "; removed it and settling the bed anew (the cache is " + dir_.string() +
+           ": delete it, or run with --no-bed-cache, to settle every bed anew)";
+    // the same scene builds the same bed again (a build that succeeded once cannot be refused)
+    sim = Simulation(scene, SimulationOptions{sim.threads(), true});
+    return false;
   }
   sim.restart_vibration(scene.vibration.frequency_hz, scene.vibration.amplitude_m);
   return true;
@@ -109,21 +120,25 @@ std::string BedCache::store(const Simulation& sim, const std::string& key) const
   return {};
 }
 
-BedCache::Settled BedCache::settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling) const {
+BedCache::Settled BedCache::settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling,
+                                   const SettleCallback& on_progress) const {
   Settled out;
   if (sim.settled()) return out;  // nothing to settle (particles.settle = false)
   // (a program that cannot fingerprint itself uses no cache: the bed could be another build's)
   const bool cached = !dir_.empty() && program_fingerprint() != 0;
   const std::string key = cached ? key_of(sim, scene) : std::string();
-  out.from_cache = cached && load(sim, scene, key);
+  out.from_cache = cached && load(sim, scene, key, out.note);
   if (out.from_cache) return out;
   if (before_settling) before_settling();
-  sim.settle();
+  if (!sim.settle(on_progress)) {
+    out.cancelled = true;
+    return out;
+  }
   out.settled = true;
   if (cached) {
     const std::string why = store(sim, key);
     out.stored = why.empty();
-    if (!why.empty()) out.note = "the settled bed was not cached: " + why;
+    if (!why.empty()) out.note += (out.note.empty() ? "" : "; ") + ("the settled bed was not cached: " + why);
   }
   return out;
 }

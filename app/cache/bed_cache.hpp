@@ -23,10 +23,10 @@
 #include <string>
 
 #include "core/model/scene.hpp"
+#include "core/sim/simulation.hpp"
 
 namespace sievelab {
 
-class Simulation;
 
 // The cache folder from the environment (see the file's head); empty when it is off or no
 // folder can be named.
@@ -40,23 +40,29 @@ class BedCache {
     bool from_cache = false;  // the bed was loaded
     bool settled = false;     // the bed settled in this call
     bool stored = false;      // ... and was written to the cache
-    std::string note;         // why a settled bed could not be stored (empty: it was, or no cache)
+    bool cancelled = false;   // on_progress stopped settling: the bed is not settled
+    std::string note;         // why a settled bed could not be stored, or why a cached one was not used
   };
   // Settles sim's bed (sim built from scene, not stepped), or loads it when the cache holds it,
   // and stores a bed it settled; before_settling is called first when the bed must settle (a
-  // progress line: that takes seconds). Nothing to do for a bed that needs no settling.
-  // StabilityError from settling passes through.
-  Settled settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling = {}) const;
+  // progress line: that takes seconds), on_progress during it (Simulation::settle: false stops
+  // it). Nothing to do for a bed that needs no settling. StabilityError from settling passes
+  // through. A loaded entry is checked by the run's guards (Simulation::state_fault): one that
+  // fails them is removed, said in note (naming the cache), and the bed settles anew.
+  Settled settle(Simulation& sim, const Scene& scene, const std::function<void()>& before_settling = {},
+                 const SettleCallback& on_progress = {}) const;
 
- private:
   // The key of sim's bed: sim built from scene, not yet settled (its warnings so far are part
   // of it: building the bed warns of things, such as an allowed unstable dt, that can depend on
-  // the vibration, and a hit must carry the warnings this scene gives).
+  // the vibration, and a hit must carry the warnings this scene gives). The text its state
+  // file is saved for (Simulation::save_state).
   static std::string key_of(const Simulation& sim, const Scene& scene);
+
+ private:
   std::filesystem::path entry(const std::string& key) const;
   // Loads the bed stored under key and restarts scene's vibration at t = 0; false on a miss
-  // (sim unchanged then).
-  bool load(Simulation& sim, const Scene& scene, const std::string& key) const;
+  // (sim unchanged then, or rebuilt from scene when a loaded entry failed the guards: why in note).
+  bool load(Simulation& sim, const Scene& scene, const std::string& key, std::string& note) const;
   // Stores sim's bed, just settled, under key: an empty string, or why it could not.
   std::string store(const Simulation& sim, const std::string& key) const;
 

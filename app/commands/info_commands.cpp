@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/commands/preflight_report.hpp"
 #include "app/outputs/number_format.hpp"
 #include "app/scene/presets.hpp"
 #include "app/commands/run_command.hpp"
@@ -40,16 +41,29 @@ int keys_command() {
   return kExitOk;
 }
 
+// check runs every test run makes before its first step (the scene file, the memory, the core's
+// pre-flight refusals while the bed is built) and says what run would, with run's exit status.
 int check_command(const std::string& scene, const std::vector<std::string>& sets, bool print) {
+  LoadedScene loaded;
   try {
-    const LoadedScene loaded = load_scene_file(resolve_scene_argument(scene), sets);
-    if (print) std::fputs(scene_to_toml(loaded.scene).c_str(), stdout);
-    else std::printf("%s: ok (scene \"%s\")\n", loaded.source.c_str(), loaded.scene.name.c_str());
-    return kExitOk;
+    loaded = load_scene_file(resolve_scene_argument(scene), sets);
   } catch (const SceneFileError& e) {
     std::fprintf(stderr, "sievelab check: %s\n", e.what());
     return kExitBadInput;
   }
+  SimulationOptions options;
+  options.threads = 1;
+  const BuiltSimulation built = build_simulation(loaded, options, print);
+  if (!built.sim) {
+    std::fprintf(stderr, "sievelab check: %s\n", built.message.c_str());
+    std::fprintf(stderr, "sievelab check: `sievelab run` would refuse this scene the same way (exit status %d)\n",
+                 built.status);
+    return built.status;
+  }
+  for (const std::string& w : built.sim->warnings()) std::fprintf(stderr, "sievelab check: warning: %s\n", w.c_str());
+  if (print) std::fputs(scene_to_toml(loaded.scene).c_str(), stdout);
+  else std::printf("%s: ok (scene \"%s\")\n", loaded.source.c_str(), loaded.scene.name.c_str());
+  return kExitOk;
 }
 
 }  // namespace sievelab

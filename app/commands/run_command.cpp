@@ -11,9 +11,11 @@
 #include "app/cache/bed_cache.hpp"
 #include "app/outputs/csv_outputs.hpp"
 #include "app/commands/interrupt_guard.hpp"
+#include "app/commands/preflight_report.hpp"
 #include "app/outputs/number_format.hpp"
 #include "app/scene/presets.hpp"
 #include "app/outputs/progress.hpp"
+#include "app/outputs/settle_progress.hpp"
 #include "app/commands/run_resume.hpp"
 #include "app/scene/scene_file.hpp"
 #include "app/outputs/summary_json.hpp"
@@ -85,12 +87,6 @@ class RunOutputs {
   CsvFile blocking_;
   std::optional<CsvFile> particles_;
 };
-
-std::string stop_text(const StabilityError& e) {
-  std::string text = "stopped at step " + std::to_string(e.step());
-  text += e.particle_id() >= 0 ? ", particle " + std::to_string(e.particle_id()) : ", no single particle";
-  return text + ": " + e.what();
-}
 
 void note_stop(RunSummary& summary, const StabilityError& e) {
   summary.partial = true;
@@ -233,22 +229,18 @@ int run_command(const RunOptions& options) {
     return status;
   };
 
-  std::optional<Simulation> sim;
-  try {
-    SimulationOptions sim_options;
-    sim_options.threads = options.threads;
-    sim_options.allow_unstable = options.allow_unstable;
-    sim.emplace(loaded.scene, sim_options);
-  } catch (const SceneError& e) {  // the scene is valid TOML in range but the physics cannot run it
-    std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
-    return kExitBadInput;
-  } catch (const StabilityError& e) {  // dt above the critical step
-    std::fprintf(stderr, "sievelab run: %s\n", stop_text(e).c_str());
-    if (options.resume) return kExitStability;  // the stopped run's files stay as they are
-    note_stop(summary, e);
+  SimulationOptions sim_options;
+  sim_options.threads = options.threads;
+  sim_options.allow_unstable = options.allow_unstable;
+  BuiltSimulation built = build_simulation(loaded, sim_options, options.quiet);
+  std::optional<Simulation>& sim = built.sim;
+  if (!sim) {
+    std::fprintf(stderr, "sievelab run: %s\n", built.message.c_str());
+    if (!built.stop || options.resume) return built.status;  // a resumed run's files stay as they are
+    note_stop(summary, *built.stop);
     std::error_code ec;
     fs::create_directories(dir, ec);
-    return finish(kExitStability);
+    return finish(built.status);
   }
   if (options.resume) {
     try {  // a refused state changes no file of the run
@@ -296,12 +288,24 @@ int run_command(const RunOptions& options) {
     RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
     if (!options.resume) {
       const auto settle_start = Clock::now();
+      SettleReporter settle_line(choose_progress_mode(stderr, options.quiet), stderr);
       const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene, [&] {
         progress.message(options.bed_cache_dir.empty()
                              ? "sievelab run: settling the bed on the closed shutter"
                              : "sievelab run: settling the bed on the closed shutter (once per scene: later runs with "
                                "any vibration load it from the settled-bed cache)");
+      }, [&](const SettleProgress& p) {
+        settle_line.update(p);
+        return !g_interrupted.load();  // Ctrl-C and SIGTERM stop settling at the next step
       });
+      settle_line.finish();
+      if (bed.cancelled) {
+        summary.partial = true;
+        summary.stopped = "interrupted while settling";
+        progress.message("sievelab run: interrupted while settling the bed (before t = 0): there is no state to "
+                         "continue from; run again to settle it anew");
+        return finish(kExitInterrupted);
+      }
       summary.bed_from_cache = bed.from_cache;
       if (!bed.note.empty()) std::fprintf(stderr, "sievelab run: note: %s\n", bed.note.c_str());
       summary.settle_wall_time_s = seconds_since(settle_start);

@@ -16,6 +16,14 @@ std::string m(double x) { return format_number(x) + " m"; }
 
 std::optional<SceneProblem> check_generated_bed(const Scene& s) {
   const ParticlesSection& p = s.particles;
+  // nothing to simulate: every result would be the empty bed's (a residue written as 0)
+  if (p.small_count <= 0 && p.large_count <= 0)
+    return SceneProblem{"particles.small_count",
+                        "no particles: particles.small_count and particles.large_count are 0 and the scene has no "
+                        "[[particle]]",
+                        "at least one particle: particles.small_count or particles.large_count above 0, or a "
+                        "[[particle]] table",
+                        {"particles.large_count"}};
   if (p.small_count > 0 && p.large_count > 0 && p.small_diameter_m >= p.large_diameter_m)
     return SceneProblem{"particles.small_diameter_m",
                         "small diameter " + m(p.small_diameter_m) + " is not below the large diameter " +

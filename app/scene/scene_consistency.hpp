@@ -1,5 +1,6 @@
 // Checks across keys that no single key's range can catch: the bed must fit the column,
-// the central aperture must lie inside it, small particles must be smaller than large ones.
+// the central aperture must lie inside it, small particles must be smaller than large ones, and
+// there must be a particle at all.
 // Used by the scene loader, and by the window before it applies an edited scene.
 #pragma once
 #include <optional>

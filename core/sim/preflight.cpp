@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/contact/time_step.hpp"
+#include "core/sim/energy.hpp"
 #include "core/sim/world.hpp"
 
 namespace sievelab {
@@ -342,6 +343,42 @@ TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_
   ts.dt_auto = sc.time.dt_auto;
   ts.dt_s = sc.time.dt_auto ? auto_time_step_s(ts.critical_s) : sc.time.dt_s;
   return ts;
+}
+
+std::string state_fault(const World& w) {
+  const Model& m = w.model;
+  const Particles& p = w.state.particles;
+  const auto at = [&](std::size_t i) {
+    return "particle id " + std::to_string(p.id[i]) + " at (" + num(p.x[i]) + ", " + num(p.y[i]) + ", " + num(p.z[i]) + ") m";
+  };
+  const double v_limit = m.time_step.impact_speed_mps;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    if (!std::isfinite(p.x[i] + p.y[i] + p.z[i]) || !std::isfinite(v2) ||
+        !std::isfinite(p.wx[i] + p.wy[i] + p.wz[i]))
+      return at(i) + ": a position or velocity is not finite";
+    if (!(p.z[i] < m.domain_top_m && p.z[i] > m.domain_bottom_m)) return at(i) + ": outside the domain";
+    if (!(v2 <= v_limit * v_limit))
+      return at(i) + ": moves at " + num(std::sqrt(v2)) + " m/s, faster than any impact the scene expects (" +
+             num(v_limit) + " m/s)";
+  }
+  Overlaps overlaps;
+  overlaps.limit = m.overlap_limit;
+  if (p.size() > 0) {
+    pair_overlaps(w, overlaps);
+    wall_overlaps(w, overlaps);
+  }
+  if (!overlaps.beyond.empty()) {
+    const Overlap& o = overlaps.beyond.front();
+    std::string text = at(o.i);
+    if (o.j >= 0) return text + " overlaps particle id " + std::to_string(p.id[o.j]) + " by " + percent(o.ratio) +
+                         " of the smaller radius, beyond the overlap guard (" + percent(m.overlap_limit) + ")";
+    return text + ": " + (o.ratio > 1e299 ? o.what : o.what.substr(0, o.what.find(';')) + " overlapped by " + percent(o.ratio));
+  }
+  const EnergyLedger l = energy_ledger(w);
+  if (!std::isfinite(l.kinetic_j + l.potential_j + l.elastic_j + l.initial_j + l.work_in_j + l.dissipated_j))
+    return "the energy ledger is not finite";
+  return {};
 }
 
 void preflight(World& w, const SimulationOptions& options) {

@@ -22,6 +22,8 @@
 //      critical step; a warning with allow_unstable), naming the dt that would do.
 #pragma once
 
+#include <string>
+
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -35,6 +37,9 @@ struct Particles;
 inline constexpr double kPreflightMargin = 0.8;
 
 void preflight(World& w, const SimulationOptions& options);
+
+// Simulation::state_fault: the run's guards on a state as it is; empty when it passes.
+std::string state_fault(const World& w);
 
 // The critical time step of the model's particles (the smallest one's contacts at the scene's
 // largest expected impact speed: its own speed, the fall of fall_height_m and twice the mesh's

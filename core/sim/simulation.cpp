@@ -8,6 +8,7 @@
 #include "core/io/state_file.hpp"
 #include "core/sim/diagnostics.hpp"
 #include "core/sim/energy.hpp"
+#include "core/sim/preflight.hpp"
 #include "core/sim/world.hpp"
 #include "core/util/fnv.hpp"
 
@@ -92,6 +93,8 @@ bool Simulation::settle(const SettleCallback& on_progress) {
   start_vibration(w);
   return true;
 }
+
+std::string Simulation::state_fault() const { return sievelab::state_fault(*world_); }
 
 bool Simulation::settled() const { return world_->state.settled; }
 

@@ -162,6 +162,13 @@ class Simulation {
   };
   std::vector<ParticleRow> particle_rows() const;
 
+  // The guards a run applies, on the state as it is (for a state from elsewhere, such as the
+  // settled-bed cache, before its first step): every position and velocity finite, every
+  // particle inside the domain and the column, no overlap beyond the guard, no particle faster
+  // than the scene's largest expected impact speed, the energy ledger finite. Empty when it
+  // passes, else what failed (naming the particle by id).
+  std::string state_fault() const;
+
   World& world();  // for tests and benchmarks of the core only
   const World& world() const;
 

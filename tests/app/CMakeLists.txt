@@ -46,3 +46,13 @@ if(TARGET sievelab AND EXISTS /usr/bin/python3)
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny_sieve.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_vtk_meshio)
   set_tests_properties(cli.vtk_meshio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Pre-flight tests and settling through the `sievelab` executable (cli_preflight_test.sh).
+if(TARGET sievelab)
+  foreach(case IN ITEMS check_like_run plane_line zero_particles no_gravity settle_interrupt memory)
+    add_test(NAME cli_preflight.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_preflight_test.sh ${case} $<TARGET_FILE:sievelab>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/cli_preflight_${case})
+    set_tests_properties(cli_preflight.${case} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
