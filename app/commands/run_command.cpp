@@ -348,6 +348,9 @@ int run_command(const RunOptions& options) {
     }
   } catch (const StabilityError& e) {
     std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
+    if (summary.bed_from_cache)  // the bed it started from was not settled by this run
+      std::fprintf(stderr, "sievelab run: the bed came from the settled-bed cache (%s): run with --no-bed-cache, or "
+                   "delete that folder, to settle it anew\n", options.bed_cache_dir.c_str());
     note_stop(summary, e);
     summary.energy = sim->energy();  // may hold the NaN that stopped it (written as null)
     return finish(kExitStability);

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/outputs/settle_progress.hpp"
 #include "app/scene/scene_file.hpp"
 #include "render/plot_presets.hpp"
 
@@ -271,6 +272,11 @@ void draw_toolbar(PanelState& s, PanelContext& c) {
               to_string(st.phase), snap.t_s, st.steps_per_second, st.real_time_factor, run_rtf,
               static_cast<int>(snap.x_m.size()), snap.latest.blocked_apertures,
               static_cast<unsigned long long>(st.run_id), c.ui_frames_per_s);
+  if (st.phase == RunPhase::settling) {  // its end is not known ahead: the worst case, and the fastest particle
+    ImGui::TextUnformatted(settle_progress_text(st.settle, st.settle_wall_s).c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel settling")) c.sim.cancel_settling();
+  }
   if (!st.error.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", st.error.c_str());

@@ -112,14 +112,32 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   steps_pending_ = 0;
   note_stretch_break();
 
-  // Settling can take a while: the window shows the bed as placed meanwhile.
+  // Settling can take a while: the window shows the bed falling, with the progress, meanwhile.
   status_.phase = RunPhase::settling;
+  status_.settle = SettleProgress{};
   publish();
   const auto settle_start = Clock::now();
+  control_.cancel_settle.store(false);
+  const auto on_settle = [&](const SettleProgress& p) {
+    if (control_.exit.load() || control_.cancel_settle.load()) return false;
+    if (p.steps % 16 == 0 && seconds(Clock::now() - last_publish_wall_) >= 0.1) {
+      status_.settle = p;
+      status_.settle_wall_s = seconds(Clock::now() - settle_start);
+      publish();
+    }
+    return true;
+  };
   std::string cache_note;
   try {
     // a bed this program settled before, for this scene with any vibration, is not settled again
-    cache_note = BedCache(options_.bed_cache_dir).settle(*sim_, scene_).note;
+    const BedCache::Settled bed = BedCache(options_.bed_cache_dir).settle(*sim_, scene_, {}, on_settle);
+    cache_note = bed.note;
+    if (bed.cancelled) {
+      status_.phase = RunPhase::stopped;
+      status_.error = "settling cancelled: the bed is shown as it was; Reset or change the scene to settle again";
+      publish();
+      return true;
+    }
   } catch (const StabilityError& e) {
     status_.phase = RunPhase::stopped;
     status_.error = std::string("settling stopped: ") + e.what();

@@ -42,7 +42,8 @@ struct SimStatus {
   double run_wall_s = 0;
   double run_sim_s = 0;
   std::uint64_t run_steps = 0;
-  double settle_wall_s = 0;              // how long this run's settling took
+  double settle_wall_s = 0;              // how long this run's settling took (so far, while settling)
+  SettleProgress settle;                 // while settling: how far it has come (core/sim/simulation.hpp)
   std::vector<std::string> warnings;     // the simulation's
   std::string error;                     // the last refused command or the stability stop; "" if none
   std::uint64_t commands_applied = 0;    // over the loop's life
@@ -57,9 +58,12 @@ struct SimFrame {
 using SnapshotExchange = TripleBuffer<SimFrame>;
 
 // Pause and exit: atomics shared by the UI and the simulation thread.
+// cancel_settle: the window's Cancel while the bed settles (settling runs inside one tick, so a
+// command would wait for it); it and exit stop settling at its next step.
 struct LoopControl {
   std::atomic<bool> paused{false};
   std::atomic<bool> exit{false};
+  std::atomic<bool> cancel_settle{false};
 };
 
 struct LoopOptions {

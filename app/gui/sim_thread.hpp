@@ -1,6 +1,6 @@
 // The simulation thread: runs a SimulationLoop until exit. The UI pushes commands, flips the
-// pause atomic and takes the newest SimFrame; it never waits for a step (only stop() joins,
-// and a settle in progress finishes first, since Simulation::settle cannot be interrupted).
+// pause atomic and takes the newest SimFrame; it never waits for a step (only stop() joins; a
+// settle in progress stops at its next step, as it does on cancel_settling()).
 #pragma once
 #include <memory>
 #include <thread>
@@ -25,6 +25,8 @@ class SimulationThread {
     commands_.wake();
   }
   bool paused() const { return control_.paused.load(); }
+  // Stops the bed's settling at its next step (the run is then stopped: Reset settles again).
+  void cancel_settling() { control_.cancel_settle.store(true); }
 
   // UI side of the triple buffer: true when a newer frame was taken.
   bool acquire() { return frames_.acquire(); }

@@ -210,5 +210,52 @@ TEST(SimLoop, SpeedLimitHoldsTheRealTimeFactor) {
   EXPECT_GE(f.sim().time_s(), 0.3 * limit * 0.3);
 }
 
+// Settling runs inside one tick: the loop publishes its progress as it goes (the window shows
+// the bed falling, the fastest particle against the rest speed) and stops it at its next step
+// on the window's Cancel, so the simulation thread never hangs in it.
+TEST(SimLoop, SettlingPublishesItsProgressAndStopsOnCancel) {
+  Scene scene = gui_test::small_bed();
+  scene.particles.settle = true;  // a fall of about 0.1 s (1e4 steps) before rest is checked
+  LoopFixture f(scene);
+  std::thread sim_thread([&] { f.loop.start(); });
+  std::uint64_t settling_frames = 0, steps_seen = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (steps_seen < 400 && std::chrono::steady_clock::now() < give_up) {
+    if (f.frames.acquire() && f.frames.front().status.phase == RunPhase::settling) {
+      ++settling_frames;
+      steps_seen = std::max<std::uint64_t>(steps_seen, f.frames.front().status.settle.steps);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  f.control.cancel_settle.store(true);
+  sim_thread.join();
+  EXPECT_GE(settling_frames, 2u) << "progress published while settling";
+  EXPECT_GE(steps_seen, 400u);
+  EXPECT_EQ(f.loop.status().phase, RunPhase::stopped);
+  EXPECT_NE(f.loop.status().error.find("settling cancelled"), std::string::npos) << f.loop.status().error;
+  ASSERT_NE(f.loop.simulation(), nullptr);
+  EXPECT_FALSE(f.loop.simulation()->settled());
+  // a Reset settles again and the run goes on by itself
+  f.queue.push(Reset{});
+  f.loop.tick();
+  EXPECT_TRUE(f.loop.simulation()->settled());
+}
+
+// A rebuild (a mesh change) of a playing run plays on by itself once the new bed has settled.
+TEST(SimLoop, APlayingRunPlaysOnAfterARebuild) {
+  Scene scene = gui_test::small_bed();
+  scene.particles.settle = true;
+  LoopFixture f(scene, /*paused=*/false);
+  ASSERT_TRUE(f.loop.start());
+  for (int k = 0; k < 20; ++k) f.loop.tick();
+  f.queue.push(SetMeshKind{MeshKind::plate});
+  f.loop.tick();  // the rebuild, settling included
+  const std::uint64_t run = f.loop.status().run_id;
+  for (int k = 0; k < 20; ++k) f.loop.tick();
+  EXPECT_EQ(f.loop.status().run_id, run);
+  EXPECT_EQ(f.loop.status().phase, RunPhase::running);
+  EXPECT_GE(f.sim().step_count(), 20u);
+}
+
 }  // namespace
 }  // namespace sievelab
