@@ -33,6 +33,7 @@ add_library(sievelab_app_lib STATIC
   outputs/csv_outputs.cpp
   outputs/summary_json.cpp
   outputs/progress.cpp
+  outputs/settle_progress.cpp
   outputs/frame_hook.cpp
   outputs/written_files.cpp
   outputs/vtk_geometry.cpp
@@ -43,6 +44,7 @@ add_library(sievelab_app_lib STATIC
   commands/run_command.cpp
   commands/run_resume.cpp
   commands/info_commands.cpp
+  commands/preflight_report.cpp
   commands/converge_study.cpp
   commands/converge_plot.cpp
   commands/converge_command.cpp

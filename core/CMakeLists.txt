@@ -13,6 +13,7 @@ add_library(sievelab_core STATIC
   sim/bed.cpp
   sim/diagnostics.cpp
   sim/energy.cpp
+  sim/memory_estimate.cpp
   sim/particles.cpp
   sim/preflight.cpp
   sim/simulation.cpp

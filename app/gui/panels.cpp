@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/outputs/settle_progress.hpp"
 #include "app/scene/scene_file.hpp"
 #include "render/plot_presets.hpp"
 
@@ -329,6 +330,12 @@ void draw_toolbar(PanelState& s, PanelContext& c) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "REC");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.window.recording_target.c_str());
+  }
+  if (st.phase == RunPhase::settling) {
+    ImGui::SameLine();  // its end is not known ahead: the worst case, and the fastest particle
+    ImGui::TextUnformatted(settle_progress_text(st.settle, st.settle_wall_s).c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel settling")) c.sim.cancel_settling();
   }
   if (!st.error.empty()) {
     ImGui::SameLine();

@@ -114,7 +114,7 @@ struct PairTable {
 
 class World {
  public:
-  World(const Scene& scene, const SimulationOptions& options);
+  World(const Scene& scene, const SimulationOptions& options, const BedProgressCallback& on_bed_progress = {});
   Model model;
   State state;
   std::unique_ptr<ThreadPool> pool;
