@@ -24,6 +24,9 @@ add_library(sievelab_app_lib STATIC
   scene/scene_consistency.cpp
   scene/presets.cpp
   # outputs: CSV, summary.json, VTK, frames, progress, number formats
+  outputs/atomic_write.cpp
+  outputs/output_folder.cpp
+  outputs/state_io.cpp
   outputs/number_format.cpp
   outputs/csv_outputs.cpp
   outputs/summary_json.cpp
@@ -35,6 +38,7 @@ add_library(sievelab_app_lib STATIC
   cache/bed_cache.cpp
   # commands: run (and resume), check and the listings, converge
   commands/run_command.cpp
+  commands/run_loop.cpp
   commands/run_resume.cpp
   commands/info_commands.cpp
   commands/converge_study.cpp

@@ -2,6 +2,8 @@
 // info_commands.cpp. Any flag error exits with status 2 (DESIGN.md: bad input).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
+
 #include "app/cache/bed_cache.hpp"
 #include "app/commands/converge_command.hpp"
 #include "app/export/liggghts_deck.hpp"
@@ -25,6 +27,9 @@ void add_scene_arguments(CLI::App& command, std::string& scene, std::vector<std:
 
 int main(int argc, char** argv) {
   using namespace sievelab;
+  // a write past the file size limit (ulimit -f) fails with EFBIG and is reported with the
+  // file's name (app/outputs/atomic_write.hpp) instead of killing the process mid-file
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"sievelab: DEM simulation of vertical vibratory screening (glass spheres on a woven, plate or "
                "bead sieve)"};
   app.set_version_flag("--version", std::string("sievelab ") + SIEVELAB_VERSION);
@@ -135,12 +140,15 @@ int main(int argc, char** argv) {
   std::string export_scene, export_out;
   std::vector<std::string> export_sets;
   double export_chord_m = 0.05e-3;
+  bool export_force = false;
   CLI::App* export_cmd = app.add_subcommand("export", "write a scene for another DEM code");
   export_cmd->require_subcommand(1);
   CLI::App* liggghts_cmd = export_cmd->add_subcommand("liggghts", "a LIGGGHTS 3.8 deck with STL meshes "
                                                                   "(run it with mpirun -np N liggghts -in in.sievelab)");
   add_scene_arguments(*liggghts_cmd, export_scene, export_sets);
   liggghts_cmd->add_option("--out", export_out, "output folder (in.sievelab, bed.data, sieve.stl, column.stl)")->required();
+  liggghts_cmd->add_flag("--force", export_force, "write into a non-empty --out folder that holds no earlier export "
+                                                 "(replaces only the files an export wrote)");
   liggghts_cmd->add_option("--chord-error", export_chord_m, "faceting error of wires, beads and column (m)")
       ->check(CLI::PositiveNumber)
       ->default_val(0.05e-3);
@@ -164,6 +172,7 @@ int main(int argc, char** argv) {
   if (report_cmd->parsed()) return report_command(report);
   if (presets_cmd->parsed()) return presets_command();
   if (keys_cmd->parsed()) return keys_command();
-  if (liggghts_cmd->parsed()) return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m);
+  if (liggghts_cmd->parsed())
+    return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m, export_force);
   return kExitBadInput;
 }

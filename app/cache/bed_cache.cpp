@@ -1,13 +1,13 @@
 #include "app/cache/bed_cache.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <system_error>
 
 #include "app/outputs/number_format.hpp"
+#include "app/outputs/output_folder.hpp"
+#include "app/outputs/state_io.hpp"
 #include "app/commands/run_resume.hpp"
 #include "core/io/binary_stream.hpp"
 #include "core/sim/simulation.hpp"
@@ -76,7 +76,7 @@ bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key)
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
   try {
-    sim.load_state(path, key);
+    load_state_file(sim, path, key);
   } catch (const StateFileError&) {
     return false;  // another version, damaged, a hash collision: settle again, write it anew
   }
@@ -86,24 +86,18 @@ bool BedCache::load(Simulation& sim, const Scene& scene, const std::string& key)
 
 std::string BedCache::store(const Simulation& sim, const std::string& key) const {
   const fs::path path = entry(key);
-  // this process's own name first, then one rename: runs storing the same bed at once each
-  // write their own file, and a reader finds a whole entry or none
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, ".%ld.part", static_cast<long>(::getpid()));
-  fs::path part = path;
-  part += suffix;
   std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) return "cannot create " + dir_.string() + ": " + ec.message();
   try {
-    fs::create_directories(dir_, ec);
-    if (ec) return "cannot create " + dir_.string() + ": " + ec.message();
-    sim.save_state(part, key);
-    fs::rename(part, path, ec);
-    if (ec) {
-      fs::remove(part, ec);
-      return "cannot write " + path.string();
-    }
+    // one writer per entry: a run that finds another storing the same bed leaves it to that one;
+    // the write itself is atomic, so a reader finds a whole entry or none
+    fs::path lock_path = path;
+    lock_path += ".lock";
+    const FileLock lock(lock_path, FileLock::Wait::no);
+    if (!lock.locked()) return "another run is storing the same bed";
+    save_state_file(sim, path, key);
   } catch (const std::exception& e) {
-    fs::remove(part, ec);
     return e.what();
   }
   return {};

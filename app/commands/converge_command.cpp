@@ -11,6 +11,7 @@
 #include "app/commands/converge_study.hpp"
 #include "app/outputs/csv_outputs.hpp"
 #include "app/outputs/number_format.hpp"
+#include "app/outputs/output_folder.hpp"
 #include "app/scene/presets.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/scene/scene_file.hpp"
@@ -246,6 +247,7 @@ bool write_plot(const std::vector<Row>& rows, const Row& reference, bool impact,
 #endif
 
 void write_csvs(const fs::path& dir, const std::vector<Row>& rows, bool impact, double every_s) {
+  for (const char* name : {"converge.csv", "runs.csv"}) fs::remove(dir / name);  // a --force study's, replaced
   CsvFile table(dir / "converge.csv", impact ? kImpactHeader : kScreeningHeader);
   for (const Row& r : rows) {
     std::string line = csv_number(r.dt_s) + "," + csv_number(r.skin) + ",";
@@ -296,6 +298,7 @@ void say(const ConvergeOptions& o, const std::string& line) {
 int converge_command(const ConvergeOptions& options) {
   LoadedScene loaded;
   const fs::path dir = options.out_dir;
+  std::optional<FileLock> lock;  // on dir, for the whole study
   try {
     loaded = load_scene_file(resolve_scene_argument(options.scene), options.sets);
     if (options.seeds < 1) throw UsageError("--seeds must be at least 1");
@@ -303,10 +306,7 @@ int converge_command(const ConvergeOptions& options) {
       if (!(dt > 0)) throw UsageError("--dt: every step must be > 0 s");
     for (double s : options.skins)
       if (!(s > 0)) throw UsageError("--skin: every skin must be > 0 (a fraction of the smallest radius)");
-    std::error_code ec;
-    if (dir.empty()) throw UsageError("--out DIR is required");
-    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec) && !options.force)
-      throw UsageError("--out " + dir.string() + ": folder is not empty; refusing to overwrite it (use --force)");
+    lock.emplace(claim_output_folder(dir, options.force, "converge"));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sievelab converge: %s\n", e.what());
     return kExitBadInput;

@@ -1,5 +1,6 @@
-// Ctrl-C (SIGINT) and SIGTERM turned into a flag that a long loop polls between steps, so the
-// loop stops cleanly and writes what it computed; the previous handlers come back on scope exit.
+// Ctrl-C (SIGINT), SIGTERM and SIGHUP (a closed terminal, a dropped ssh session) turned into a flag that a long loop polls between steps, so the
+// loop stops cleanly and writes what it computed (a run: its partial CSVs, state.bin and
+// summary.json, exit 130); the previous handlers come back on scope exit.
 #pragma once
 #include <signal.h>
 
@@ -24,10 +25,12 @@ class InterruptGuard {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previous_int_);
     sigaction(SIGTERM, &action, &previous_term_);
+    sigaction(SIGHUP, &action, &previous_hup_);
   }
   ~InterruptGuard() {
     sigaction(SIGINT, &previous_int_, nullptr);
     sigaction(SIGTERM, &previous_term_, nullptr);
+    sigaction(SIGHUP, &previous_hup_, nullptr);
   }
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
@@ -35,6 +38,7 @@ class InterruptGuard {
  private:
   struct sigaction previous_int_ {};
   struct sigaction previous_term_ {};
+  struct sigaction previous_hup_ {};
 };
 
 }  // namespace sievelab

@@ -1,16 +1,15 @@
 #include "app/commands/run_command.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <optional>
 
 #include "app/cache/bed_cache.hpp"
-#include "app/outputs/csv_outputs.hpp"
+#include "app/outputs/output_folder.hpp"
+#include "app/outputs/state_io.hpp"
 #include "app/commands/interrupt_guard.hpp"
+#include "app/commands/run_loop.hpp"
 #include "app/outputs/number_format.hpp"
 #include "app/scene/presets.hpp"
 #include "app/outputs/progress.hpp"
@@ -18,7 +17,7 @@
 #include "app/scene/scene_file.hpp"
 #include "app/outputs/summary_json.hpp"
 #include "app/outputs/vtk_writer.hpp"
-#include "core/io/state_file.hpp"
+#include "core/io/binary_stream.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -40,52 +39,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// An existing non-empty folder is never written into without --force; with it, only the files
-// a run writes are replaced (nothing else in the folder is touched).
-void check_out_dir(const fs::path& dir, bool force) {
-  if (dir.empty()) throw UsageError("--out DIR is required");
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw UsageError("--out " + dir.string() + ": exists and is not a folder");
-  if (!fs::is_empty(dir, ec) && !force)
-    throw UsageError("--out " + dir.string() + ": folder is not empty; refusing to overwrite it (use --force to "
-                     "replace the outputs of a previous run there)");
-}
-
-void prepare_out_dir(const fs::path& dir) {
-  fs::create_directories(dir);
-  for (const std::string& name : run_output_files()) fs::remove(dir / name);
-}
-
-// The CSV files of a run, written sample by sample.
-class RunOutputs {
- public:
-  // append: continue the files of a resumed run (cut back to its state's time by the caller)
-  RunOutputs(const fs::path& dir, bool particles, bool append)
-      : timeseries_(dir / "timeseries.csv", kTimeseriesHeader, append),
-        blocking_(dir / "blocking.csv", kBlockingHeader, append) {
-    if (particles) particles_.emplace(dir / "particles.csv", kParticlesHeader, append && fs::exists(dir / "particles.csv"));
-  }
-
-  Sample record(Simulation& sim) {  // sample() updates the blocking map first
-    Sample s = sim.sample();
-    timeseries_.add_line(timeseries_line(s));
-    append_blocking(blocking_, s.t_s, sim.apertures());
-    if (particles_) {
-      append_particles(*particles_, s.t_s, sim.particle_rows());
-      particles_->flush();
-    }
-    blocking_.flush();
-    timeseries_.flush();
-    return s;
-  }
-
- private:
-  CsvFile timeseries_;
-  CsvFile blocking_;
-  std::optional<CsvFile> particles_;
-};
-
 std::string stop_text(const StabilityError& e) {
   std::string text = "stopped at step " + std::to_string(e.step());
   text += e.particle_id() >= 0 ? ", particle " + std::to_string(e.particle_id()) : ", no single particle";
@@ -97,73 +50,6 @@ void note_stop(RunSummary& summary, const StabilityError& e) {
   summary.stopped = e.what();
   summary.stopped_step = e.step();
   summary.stopped_particle = e.particle_id();
-}
-
-// What the loop writes besides the CSV files; any may be absent.
-struct LoopOutputs {
-  RunOutputs& csv;
-  FrameSink* frames = nullptr;
-  VtkSeries* vtk = nullptr;
-  Schedule* checkpoints = nullptr;
-  std::function<void()> save_state;  // OUT/state.bin now
-};
-
-// Vibrates to duration_s, sampling every every_s: at the first step at or past k * every_s
-// (within half a step, so that a dt dividing every_s samples exactly on the grid). A resumed
-// run has its samples up to now already on disk. Returns false when interrupted (Ctrl-C).
-// Throws StabilityError.
-bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& summary, ProgressReporter& progress,
-             bool resumed) {
-  const double dt_s = sim.time_step().dt_s;
-  const double every_s = scene.output.every_s;
-  const double end_s = scene.time.duration_s - 0.5 * dt_s;
-  const std::uint64_t first_step = sim.step_count();
-  const auto step_start = Clock::now();
-  progress.start();
-  const auto account = [&] {
-    summary.steps = sim.step_count() - first_step;
-    summary.total_steps = sim.step_count();
-    summary.sim_time_s = sim.time_s();
-    summary.step_wall_time_s = seconds_since(step_start);
-  };
-  const auto record = [&] {
-    summary.final_sample = out.csv.record(sim);
-    ++summary.samples;
-  };
-  const auto pictures = [&] {  // after the sample: a frame shows this step's blocking map
-    if (out.frames) out.frames->after_step(sim);
-    if (out.vtk) out.vtk->after_step(sim);
-  };
-  if (!resumed) record();  // t = 0
-  pictures();
-  // the next sample after now (for a resumed run, the loop's own rule from its last sample)
-  std::uint64_t next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
-  bool recorded_last = true;
-  try {
-    while (sim.time_s() < end_s) {
-      if (g_interrupted.load()) {
-        account();
-        return false;
-      }
-      sim.step();
-      recorded_last = false;
-      if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
-        record();
-        recorded_last = true;
-        next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
-      }
-      pictures();
-      if (out.checkpoints && out.checkpoints->due(sim.time_s())) out.save_state();
-      progress.update(sim.time_s(), sim.step_count() - first_step);
-    }
-  } catch (const StabilityError&) {
-    account();  // the summary tells how far it got
-    throw;
-  }
-  if (!recorded_last) record();  // the end, when duration_s is not a multiple of every_s
-  account();
-  progress.finish(sim.time_s(), summary.steps);
-  return true;
 }
 
 void fill_from_scene(RunSummary& summary, const LoadedScene& loaded, const RunOptions& options) {
@@ -197,182 +83,254 @@ void check_run_flags(const RunOptions& o) {
     throw UsageError("--resume does not continue PNG frames or a video (--frames, --video); --vtk dumps it does");
 }
 
-// A resumed run's files cut back to the state's time (rows after it are computed again).
-void cut_outputs_to(const fs::path& dir, double t_s) {
-  for (const char* name : {"timeseries.csv", "blocking.csv", "particles.csv"}) drop_rows_after(dir / name, t_s);
-}
-
-}  // namespace
-
-int run_command(const RunOptions& options) {
-  const auto start = Clock::now();
+// What the stages of one run share.
+struct Run {
+  explicit Run(const RunOptions& o) : options(o), dir(o.out_dir) {}
+  const RunOptions& options;
+  const Clock::time_point start = Clock::now();
+  fs::path dir;
   LoadedScene loaded;
-  std::unique_ptr<FrameSink> frames;
-  try {
-    loaded = load_scene_file(resolve_scene_argument(options.scene), options.sets);
-    check_frame_options(options.frames);
-    check_run_flags(options);
-    if (options.resume) check_resumable(options.out_dir);
-    else check_out_dir(options.out_dir, options.force);
-  } catch (const std::exception& e) {  // SceneFileError, UsageError
-    std::fprintf(stderr, "sievelab run: %s\n", e.what());
-    return kExitBadInput;
-  }
-  const fs::path dir = options.out_dir;
-  const std::string identity = scene_identity(loaded.scene);
+  std::string identity;  // the state file's scene text (scene_identity)
   RunSummary summary;
-  fill_from_scene(summary, loaded, options);
-  const auto finish = [&](int status) {
+  std::optional<FileLock> lock;  // on dir, from the folder's check to the end
+  std::optional<Simulation> sim;
+  std::unique_ptr<FrameSink> frames;
+  std::unique_ptr<VtkSeries> vtk;
+
+  // Writes summary.json; returns the exit status (1 when even that cannot be written).
+  int finish(int status) {
     summary.wall_time_s = seconds_since(start);
     try {
+      record_outputs(dir, {"summary.json"});
       write_summary(dir / "summary.json", summary);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sievelab run: %s\n", e.what());
-      return status == kExitOk ? 1 : status;
+      return status == kExitOk ? kExitWriteFailed : status;
     }
     return status;
-  };
+  }
+  void save_state() {  // OUT/state.bin now
+    record_outputs(dir, {kStateFileName});
+    save_state_file(*sim, dir / kStateFileName, identity);
+    summary.state_saved = true;
+  }
+  std::string where(const SceneError& e) const { return loaded.where(e.key()) + ": " + e.key() + ": " + e.what(); }
+};
 
-  std::optional<Simulation> sim;
+// Stage 1: the scene, the flags and the folder, which stays locked until the run ends. A new
+// run's folder loses the outputs of the run before it (--force: only what the record lists).
+// Throws SceneFileError, UsageError.
+void open_run(Run& run) {
+  const RunOptions& o = run.options;
+  run.loaded = load_scene_file(resolve_scene_argument(o.scene), o.sets);
+  check_frame_options(o.frames);
+  check_run_flags(o);
+  if (o.resume) {
+    check_resumable(run.dir);
+    run.lock.emplace(claim_output_folder(run.dir, false, "run", [](const fs::path&) { return true; }));
+    check_resumable(run.dir);  // again, under the lock
+    remove_stale_temporaries(run.dir, run_output_files());
+  } else {
+    run.lock.emplace(claim_output_folder(run.dir, o.force, "run"));
+    remove_recorded_outputs(run.dir, run_output_files());
+  }
+  run.identity = scene_identity(run.loaded.scene);
+  fill_from_scene(run.summary, run.loaded, o);
+}
+
+// Stage 2: the simulation (the bed built, not settled); an exit status when it cannot run.
+std::optional<int> build_simulation(Run& run) {
   try {
     SimulationOptions sim_options;
-    sim_options.threads = options.threads;
-    sim_options.allow_unstable = options.allow_unstable;
-    sim.emplace(loaded.scene, sim_options);
+    sim_options.threads = run.options.threads;
+    sim_options.allow_unstable = run.options.allow_unstable;
+    run.sim.emplace(run.loaded.scene, sim_options);
   } catch (const SceneError& e) {  // the scene is valid TOML in range but the physics cannot run it
-    std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
+    std::fprintf(stderr, "sievelab run: %s\n", run.where(e).c_str());
     return kExitBadInput;
   } catch (const StabilityError& e) {  // dt above the critical step
     std::fprintf(stderr, "sievelab run: %s\n", stop_text(e).c_str());
-    if (options.resume) return kExitStability;  // the stopped run's files stay as they are
-    note_stop(summary, e);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    return finish(kExitStability);
+    if (run.options.resume) return kExitStability;  // the stopped run's files stay as they are
+    note_stop(run.summary, e);
+    return run.finish(kExitStability);
   }
-  if (options.resume) {
-    try {  // a refused state changes no file of the run
-      sim->load_state(dir / kStateFileName, identity);
-    } catch (const StateFileError& e) {
-      std::fprintf(stderr, "sievelab run: cannot resume: %s; the files in %s are unchanged\n", e.what(),
-                   dir.string().c_str());
-      return kExitBadInput;
-    }
-    summary.resumed_from_t_s = sim->time_s();
-    if (sim->time_s() >= loaded.scene.time.duration_s - 0.5 * sim->time_step().dt_s) {
-      std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue (a longer "
-                  "--set time.duration_s goes on from there)\n", dir.string().c_str(), short_number(sim->time_s()).c_str());
-      return kExitOk;
-    }
+  return std::nullopt;
+}
+
+// Stage 3 (--resume): the saved state, and the CSV files checked against it and cut back to
+// its time; an exit status when there is nothing to continue or it cannot be.
+std::optional<int> restore_run(Run& run) {
+  Simulation& sim = *run.sim;
+  try {  // a refused state changes no file of the run
+    load_state_file(sim, run.dir / kStateFileName, run.identity);
+    if (check_outputs_against_state(run.dir, sim.snapshot().curve, sim.time_s()))
+      std::fprintf(stderr, "sievelab run: note: %s did not end at the saved state; rewritten from it\n",
+                   (run.dir / "timeseries.csv").string().c_str());
+  } catch (const StateFileError& e) {
+    std::fprintf(stderr, "sievelab run: cannot resume: %s; the files in %s are unchanged\n", e.what(),
+                 run.dir.string().c_str());
+    return kExitBadInput;
+  } catch (const UsageError& e) {  // a CSV file that does not end where the state does
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // I/O
+    std::fprintf(stderr, "sievelab run: cannot resume: %s\n", e.what());
+    return 1;
   }
-  fill_from_simulation(summary, *sim);
-  std::unique_ptr<VtkSeries> vtk;
+  run.summary.resumed_from_t_s = sim.time_s();
+  if (sim.time_s() >= run.loaded.scene.time.duration_s - 0.5 * sim.time_step().dt_s) {
+    std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue (a longer "
+                "--set time.duration_s goes on from there)\n", run.dir.string().c_str(), short_number(sim.time_s()).c_str());
+    return kExitOk;
+  }
+  try {  // the rows after the state's time are computed again
+    for (const char* name : {"timeseries.csv", "blocking.csv", "particles.csv"}) drop_rows_after(run.dir / name, sim.time_s());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sievelab run: cannot resume: %s\n", e.what());
+    return 1;
+  }
+  return std::nullopt;
+}
+
+// Stage 4: the frame sink and the opening lines; an exit status when no frames can be made.
+std::optional<int> open_pictures(Run& run, ProgressReporter& progress) {
+  const Scene& scene = run.loaded.scene;
   try {
-    frames = make_frame_sink(options.frames, loaded.scene.output.every_s, options.out_dir);
+    run.frames = make_frame_sink(run.options.frames, scene.output.every_s, run.options.out_dir);
   } catch (const UsageError& e) {  // e.g. no GL context could be made
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     return kExitBadInput;
   }
-  for (const std::string& w : summary.warnings) std::fprintf(stderr, "sievelab run: warning: %s\n", w.c_str());
+  fill_from_simulation(run.summary, *run.sim);
+  for (const std::string& w : run.summary.warnings) std::fprintf(stderr, "sievelab run: warning: %s\n", w.c_str());
+  const Simulation& sim = *run.sim;
+  const TimeStepReport& ts = sim.time_step();
+  progress.message("sievelab run: " + scene.name + " (" + run.loaded.source + "), dt " + short_number(ts.dt_s) +
+                   " s (critical " + short_number(ts.critical_s) + " s), " + std::to_string(sim.particle_count()) +
+                   " particles, " + std::to_string(sim.threads()) + " thread(s) -> " + run.dir.string() +
+                   (run.options.resume ? " (resumed at t = " + short_number(sim.time_s()) + " s)" : ""));
+  return std::nullopt;
+}
 
-  ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, loaded.scene.time.duration_s);
-  const TimeStepReport& ts = sim->time_step();
-  progress.message("sievelab run: " + loaded.scene.name + " (" + loaded.source + "), dt " + short_number(ts.dt_s) +
-                   " s (critical " + short_number(ts.critical_s) + " s), " + std::to_string(sim->particle_count()) +
-                   " particles, " + std::to_string(sim->threads()) + " thread(s) -> " + dir.string() +
-                   (options.resume ? " (resumed at t = " + short_number(sim->time_s()) + " s)" : ""));
-  const auto save_state = [&] {
-    sim->save_state(dir / kStateFileName, identity);
-    summary.state_saved = true;
-  };
-  const auto account_state = [&] {  // the summary's record of the state it ends with
-    summary.state_hash = format_hex64(sim->state_hash());
-    summary.samples = sim->snapshot().curve.size();
-  };
-  InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
-  try {
-    if (options.resume) cut_outputs_to(dir, sim->time_s());
-    else prepare_out_dir(dir);
-    RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
-    if (!options.resume) {
-      const auto settle_start = Clock::now();
-      const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene, [&] {
-        progress.message(options.bed_cache_dir.empty()
-                             ? "sievelab run: settling the bed on the closed shutter"
-                             : "sievelab run: settling the bed on the closed shutter (once per scene: later runs with "
-                               "any vibration load it from the settled-bed cache)");
-      });
-      summary.bed_from_cache = bed.from_cache;
-      if (!bed.note.empty()) std::fprintf(stderr, "sievelab run: note: %s\n", bed.note.c_str());
-      summary.settle_wall_time_s = seconds_since(settle_start);
-      if (bed.from_cache)
-        progress.message("sievelab run: the settled bed from the cache (" + options.bed_cache_dir + ")");
-      else if (bed.settled)
-        progress.message("sievelab run: bed settled in " + short_number(summary.settle_wall_time_s) + " s" +
-                         (bed.stored ? ", kept in the settled-bed cache" : ""));
-      write_apertures(dir / "apertures.csv", sim->apertures());
-    }
-    if (!options.vtk_dir.empty())
-      vtk = std::make_unique<VtkSeries>(options.vtk_dir, options.vtk_every_s > 0 ? options.vtk_every_s : loaded.scene.output.every_s,
-                                        sieve_drawing_of(*sim), options.resume ? sim->time_s() : -1.0);
-    Schedule checkpoints(options.checkpoint_every_s, ts.dt_s, sim->time_s());
-    LoopOutputs loop{outputs, frames.get(), vtk.get(), &checkpoints, save_state};
-    const bool complete = vibrate(*sim, loaded.scene, loop, summary, progress, options.resume);
-    save_state();  // at the end and on Ctrl-C: a complete or interrupted run can continue
-    account_state();
-    if (frames) {
-      frames->finish();
-      summary.frames_written = frames->frames_written();
-    }
-    if (vtk) summary.vtk_dumps = vtk->dumps();
-    summary.energy = sim->energy();
-    {
-      char legend[160];
-      std::snprintf(legend, sizeof legend, "%s, F = %g Hz, A = %g mm, seed %llu", loaded.scene.name.c_str(),
-                    loaded.scene.vibration.frequency_hz, 1e3 * loaded.scene.vibration.amplitude_m,
-                    static_cast<unsigned long long>(loaded.scene.particles.seed));
-      std::string plot_error;
-      if (!write_run_plots(*sim, dir.string(), legend, &plot_error) && !plot_error.empty())
-        progress.message("sievelab run: no plots: " + plot_error);
-    }
-    if (!complete) {
-      summary.partial = true;
-      summary.stopped = "interrupted";
-      progress.message("sievelab run: interrupted at t = " + short_number(sim->time_s()) +
-                       " s; the outputs so far are in " + dir.string() + " (continue with --resume)");
-      return finish(kExitInterrupted);
-    }
-  } catch (const StabilityError& e) {
-    std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
-    note_stop(summary, e);
-    summary.energy = sim->energy();  // may hold the NaN that stopped it (written as null)
-    return finish(kExitStability);
-  } catch (const SceneError& e) {  // found only once the bed is built (settling)
-    std::fprintf(stderr, "sievelab run: %s: %s: %s\n", loaded.where(e.key()).c_str(), e.key().c_str(), e.what());
-    summary.partial = true;
-    summary.stopped = e.what();
-    finish(kExitBadInput);
-    return kExitBadInput;
-  } catch (const std::exception& e) {  // I/O: a full disk, a folder that vanished
-    std::fprintf(stderr, "sievelab run: %s\n", e.what());
-    summary.partial = true;
-    summary.stopped = e.what();
-    return finish(1);
+// Stage 5 (a new run): the bed settled or found in the settled-bed cache, then apertures.csv.
+void settle_bed(Run& run, ProgressReporter& progress) {
+  const std::string& cache_dir = run.options.bed_cache_dir;
+  const auto settle_start = Clock::now();
+  const BedCache::Settled bed = BedCache(cache_dir).settle(*run.sim, run.loaded.scene, [&] {
+    progress.message(cache_dir.empty() ? "sievelab run: settling the bed on the closed shutter"
+                                       : "sievelab run: settling the bed on the closed shutter (once per scene: later "
+                                         "runs with any vibration load it from the settled-bed cache)");
+  });
+  RunSummary& summary = run.summary;
+  summary.bed_from_cache = bed.from_cache;
+  if (!bed.note.empty()) std::fprintf(stderr, "sievelab run: note: %s\n", bed.note.c_str());
+  summary.settle_wall_time_s = seconds_since(settle_start);
+  if (bed.from_cache)
+    progress.message("sievelab run: the settled bed from the cache (" + cache_dir + ")");
+  else if (bed.settled)
+    progress.message("sievelab run: bed settled in " + short_number(summary.settle_wall_time_s) + " s" +
+                     (bed.stored ? ", kept in the settled-bed cache" : ""));
+  record_outputs(run.dir, {"apertures.csv"});
+  write_apertures(run.dir / "apertures.csv", run.sim->apertures());
+}
+
+// Stage 6: vibrate to the end (or a Ctrl-C), then the state, the frames and the plots; false
+// when interrupted. Throws StabilityError, WriteError.
+bool vibrate_and_save(Run& run, RunOutputs& csv, ProgressReporter& progress) {
+  Simulation& sim = *run.sim;
+  const Scene& scene = run.loaded.scene;
+  const RunOptions& o = run.options;
+  if (!o.vtk_dir.empty())
+    run.vtk = std::make_unique<VtkSeries>(o.vtk_dir, o.vtk_every_s > 0 ? o.vtk_every_s : scene.output.every_s,
+                                          sieve_drawing_of(sim), o.resume ? sim.time_s() : -1.0);
+  Schedule checkpoints(o.checkpoint_every_s, sim.time_step().dt_s, sim.time_s());
+  LoopOutputs loop{csv, run.frames.get(), run.vtk.get(), &checkpoints, [&] { run.save_state(); }};
+  const bool complete = vibrate(sim, scene, loop, run.summary, progress, o.resume);
+  run.save_state();  // at the end and on Ctrl-C: a complete or interrupted run can continue
+  RunSummary& summary = run.summary;
+  summary.state_hash = format_hex64(sim.state_hash());
+  summary.samples = sim.snapshot().curve.size();
+  if (run.frames) {
+    run.frames->finish();
+    summary.frames_written = run.frames->frames_written();
   }
+  if (run.vtk) summary.vtk_dumps = run.vtk->dumps();
+  summary.energy = sim.energy();
+  char legend[160];
+  std::snprintf(legend, sizeof legend, "%s, F = %g Hz, A = %g mm, seed %llu", scene.name.c_str(),
+                scene.vibration.frequency_hz, 1e3 * scene.vibration.amplitude_m,
+                static_cast<unsigned long long>(scene.particles.seed));
+  std::string plot_error;
+  record_outputs(run.dir, {"residue.png", "blocking.png", "rel_velocity.png"});
+  if (!write_run_plots(sim, run.dir.string(), legend, &plot_error) && !plot_error.empty())
+    progress.message("sievelab run: no plots: " + plot_error);
+  return complete;
+}
+
+// Stage 7: the closing lines (steps, rates, the energy balance).
+void report_done(Run& run, ProgressReporter& progress) {
+  RunSummary& summary = run.summary;
   char done[160];
   std::snprintf(done, sizeof done, "sievelab run: %llu steps in %.3g s (%.0f steps/s, rtf %.3g), final residue %.4g",
                 static_cast<unsigned long long>(summary.steps), summary.step_wall_time_s, summary.steps_per_second(),
                 summary.real_time_factor(), summary.final_sample ? summary.final_sample->residue : 1.0);
   progress.message(done);
-  if (summary.energy) {  // the run's own error beside its cost (core/sim/energy.hpp: energy_balance)
-    const EnergyBalance balance = energy_balance(*summary.energy);
-    progress.message("sievelab run: " + balance.message + "; wall time " + short_number(seconds_since(start)) + " s");
-    if (balance.warning) {
-      std::fprintf(stderr, "sievelab run: warning: %s\n", balance.message.c_str());
-      summary.warnings.push_back(balance.message);
-    }
+  if (!summary.energy) return;
+  // the run's own error beside its cost (core/sim/energy.hpp: energy_balance)
+  const EnergyBalance balance = energy_balance(*summary.energy);
+  progress.message("sievelab run: " + balance.message + "; wall time " + short_number(seconds_since(run.start)) + " s");
+  if (balance.warning) {
+    std::fprintf(stderr, "sievelab run: warning: %s\n", balance.message.c_str());
+    summary.warnings.push_back(balance.message);
   }
-  return finish(kExitOk);
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  Run run(options);
+  try {
+    open_run(run);
+  } catch (const std::exception& e) {  // SceneFileError, UsageError
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (const auto status = build_simulation(run)) return *status;
+  if (options.resume)
+    if (const auto status = restore_run(run)) return *status;
+  ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, run.loaded.scene.time.duration_s);
+  if (const auto status = open_pictures(run, progress)) return *status;
+  InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
+  try {
+    RunOutputs csv(run.dir, run.loaded.scene.output.particles, options.resume);
+    if (!options.resume) settle_bed(run, progress);
+    if (!vibrate_and_save(run, csv, progress)) {
+      run.summary.partial = true;
+      run.summary.stopped = "interrupted";
+      progress.message("sievelab run: interrupted at t = " + short_number(run.sim->time_s()) +
+                       " s; the outputs so far are in " + run.dir.string() + " (continue with --resume)");
+      return run.finish(kExitInterrupted);
+    }
+  } catch (const StabilityError& e) {
+    std::fprintf(stderr, "\nsievelab run: %s\n", stop_text(e).c_str());
+    note_stop(run.summary, e);
+    run.summary.energy = run.sim->energy();  // may hold the NaN that stopped it (written as null)
+    return run.finish(kExitStability);
+  } catch (const SceneError& e) {  // found only once the bed is built (settling)
+    std::fprintf(stderr, "sievelab run: %s\n", run.where(e).c_str());
+    run.summary.partial = true;
+    run.summary.stopped = e.what();
+    run.finish(kExitBadInput);
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // I/O: a full disk, a folder that vanished
+    std::fprintf(stderr, "sievelab run: %s\n", e.what());
+    run.summary.partial = true;
+    run.summary.stopped = e.what();
+    return run.finish(kExitWriteFailed);
+  }
+  report_done(run, progress);
+  return run.finish(kExitOk);
 }
 
 }  // namespace sievelab
+

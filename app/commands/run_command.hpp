@@ -12,14 +12,15 @@ namespace sievelab {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitStability = 3;
-inline constexpr int kExitInterrupted = 130;  // SIGINT: outputs written, summary.json "partial"
+inline constexpr int kExitInterrupted = 130;  // SIGINT, SIGTERM, SIGHUP: outputs written, summary.json "partial"
+inline constexpr int kExitWriteFailed = 1;     // a file could not be written (full disk, ...): named with its cause
 
 struct RunOptions {
   std::string scene;                 // a scene file or a preset name
   std::vector<std::string> sets;     // "section.key=value"
   int threads = 0;                   // 0: all cores
   bool allow_unstable = false;       // run a dt above the critical step (with a warning)
-  bool force = false;                // write into a non-empty --out
+  bool force = false;                // write into a non-empty --out (removes only what runs wrote there)
   bool quiet = false;                // no progress output
   std::string out_dir;
   FrameOptions frames;
@@ -34,7 +35,8 @@ struct RunOptions {
   std::string bed_cache_dir;
 };
 
-// The files a run writes into its folder (--force replaces exactly these).
+// The files a run writes into its folder (--force removes those of them that the folder's record
+// lists as written by a run: app/outputs/output_folder.hpp).
 const std::vector<std::string>& run_output_files();
 
 // Runs and returns the exit status; messages go to stderr, progress to stdout.

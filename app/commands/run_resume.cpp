@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "app/outputs/atomic_write.hpp"
+#include "app/outputs/csv_outputs.hpp"
+#include "app/outputs/number_format.hpp"
 #include "app/outputs/frame_hook.hpp"
 #include "app/scene/scene_file.hpp"
 
@@ -32,25 +34,75 @@ void check_resumable(const fs::path& dir) {
                      "continue");
 }
 
+namespace {
+
+// A CSV file's header and the rows whose first field (t_s) is at most t_s. Numbers are in
+// their shortest round-trip form (app/outputs/number_format.hpp), so the comparison is exact.
+struct KeptRows {
+  std::string header;
+  std::vector<std::string> rows;
+};
+
+KeptRows rows_up_to(const fs::path& csv, double t_s) {
+  std::ifstream in(csv, std::ios::binary);
+  KeptRows kept;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // a last line without its newline was cut by a crash: computed again
+    if (header) {
+      kept.header = line;
+      header = false;
+      continue;
+    }
+    if (line.empty() || std::strtod(line.c_str(), nullptr) > t_s) continue;
+    kept.rows.push_back(line);
+  }
+  if (in.bad()) throw std::runtime_error("cannot read " + csv.string());
+  return kept;
+}
+
+double row_time(const std::string& row) { return std::strtod(row.c_str(), nullptr); }
+
+// Rows of the last sample's time t_s in a file written once per sample: want of them.
+void check_last_sample_rows(const fs::path& csv, double last_t_s, double state_t_s, int want) {
+  std::error_code ec;
+  if (!fs::exists(csv, ec)) return;
+  const KeptRows kept = rows_up_to(csv, state_t_s);
+  int have = 0;
+  for (auto row = kept.rows.rbegin(); row != kept.rows.rend() && row_time(*row) == last_t_s; ++row) ++have;
+  const bool ends_earlier = !kept.rows.empty() && row_time(kept.rows.back()) < last_t_s && want > 0;
+  if (have != want || ends_earlier)
+    throw UsageError("cannot resume: " + csv.string() + " holds " + std::to_string(have) + " row(s) at t = " +
+                     format_number(last_t_s) + " s, the saved state's last sample, where the run wrote " +
+                     std::to_string(want) + " (the file was cut or edited); the files in " +
+                     csv.parent_path().string() + " are unchanged (start the run anew with --force)");
+}
+
+}  // namespace
+
 void drop_rows_after(const fs::path& csv, double t_s) {
   std::error_code ec;
   if (!fs::exists(csv, ec)) return;
-  std::ifstream in(csv, std::ios::binary);
-  std::string kept, line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    // a last line without its newline was cut by a crash: it is computed again
-    if (in.eof()) break;
-    // rows hold numbers in their shortest round-trip form (app/outputs/number_format.hpp): exact
-    if (!header && std::strtod(line.c_str(), nullptr) > t_s) continue;
-    if (!header && line.empty()) continue;
-    kept += line;
-    kept += '\n';
-    header = false;
-  }
-  if (in.bad()) throw std::runtime_error("cannot read " + csv.string());
-  in.close();
-  write_file_atomically(csv, kept);
+  const KeptRows kept = rows_up_to(csv, t_s);
+  std::string text = kept.header + "\n";
+  for (const std::string& row : kept.rows) text += row + "\n";
+  write_file_atomically(csv, text);
+}
+
+bool check_outputs_against_state(const fs::path& dir, const std::vector<Sample>& curve, double t_s) {
+  if (curve.empty()) return false;
+  const Sample& last = curve.back();
+  check_last_sample_rows(dir / "blocking.csv", last.t_s, t_s, last.blocked_apertures);
+  check_last_sample_rows(dir / "particles.csv", last.t_s, t_s, last.particles_left);
+  const KeptRows kept = rows_up_to(dir / "timeseries.csv", t_s);
+  bool whole = kept.header == kTimeseriesHeader && kept.rows.size() == curve.size();
+  for (std::size_t k = 0; whole && k < curve.size(); ++k) whole = kept.rows[k] == timeseries_line(curve[k]);
+  if (whole) return false;
+  std::string text = std::string(kTimeseriesHeader) + "\n";
+  for (const Sample& sample : curve) text += timeseries_line(sample) + "\n";
+  write_file_atomically(dir / "timeseries.csv", text);
+  return true;
 }
 
 Schedule::Schedule(double every_s, double dt_s, double now_s)

@@ -6,8 +6,10 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/model/scene.hpp"
+#include "core/sim/snapshot.hpp"
 
 namespace sievelab {
 
@@ -26,6 +28,13 @@ void check_resumable(const std::filesystem::path& dir);
 // run wrote after its last saved state are computed again. Written to a temporary file and
 // renamed. A file that does not exist is left alone. Throws std::runtime_error.
 void drop_rows_after(const std::filesystem::path& csv, double t_s);
+
+// Before a resumed run appends to its CSV files: each must end, once the rows after the state's
+// time t_s are dropped, at the state's last sample (curve: the state's samples, every one the
+// run wrote). timeseries.csv, which the curve holds whole, is rewritten from it when it does
+// not (a note says so; returns true then); blocking.csv and particles.csv (if present) cannot
+// be rebuilt: UsageError (exit 2) naming the file and what is missing, nothing changed.
+bool check_outputs_against_state(const std::filesystem::path& dir, const std::vector<Sample>& curve, double t_s);
 
 // Due times of a periodic action on the run's clock: every_s <= 0 never.
 class Schedule {

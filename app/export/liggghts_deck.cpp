@@ -7,13 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "app/export/stl_mesh.hpp"
+#include "app/outputs/atomic_write.hpp"
+#include "app/outputs/output_folder.hpp"
+#include "app/sweep/sweep_grid.hpp"
 #include "app/scene/presets.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/scene/scene_file.hpp"
@@ -50,18 +52,45 @@ Box simulation_box(const Scene& scene, const MeshGeometry& g, const std::vector<
   return b;
 }
 
+}  // namespace
+
+std::string deck_text(std::string_view user_text) {
+  std::string out;
+  for (const char c : user_text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u > 0x7e) out += '?';        // a newline would start a command of its own
+    else if (c == '"') out += '\'';              // the name is quoted in the deck's first line
+    else out += c;
+  }
+  if (!out.empty() && out.back() == '&') out += '?';  // '&' at a line's end joins the next line
+  return out;
+}
+
+const std::vector<std::string>& liggghts_deck_commands() {
+  static const std::vector<std::string> commands{
+      "atom_style", "atom_modify", "boundary",  "newton",       "communicate", "units",  "processors",
+      "read_data",  "neighbor",    "neigh_modify", "fix",       "pair_style",  "pair_coeff", "timestep",
+      "group",      "variable",    "thermo_style", "thermo_modify", "thermo", "run"};
+  return commands;
+}
+
+std::string liggghts_run_hint(const std::filesystem::path& out_dir) {
+  return "cd " + shell_quote(out_dir.string()) + " && mpirun -np N liggghts -in in.sievelab";
+}
+
+namespace {
+
 std::string number(double v) {
   std::ostringstream os;
   os << std::setprecision(10) << v;
   return os.str();
 }
 
-void write_data_file(const std::filesystem::path& path, const Scene& scene, const Box& box,
-                     const std::vector<ExportParticle>& particles) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+std::string data_file_text(const Scene& scene, const Box& box, const std::vector<ExportParticle>& particles) {
+  std::ostringstream out;
   out << std::setprecision(12);
-  out << "sievelab export of scene " << scene.name << ": " << particles.size()
+  // read_data skips the first line (a title): the scene's name is made one printable line
+  out << "sievelab export of scene " << deck_text(scene.name) << ": " << particles.size()
       << " spheres (type 1 small, 2 large; type 3 = wall material)\n\n";
   out << particles.size() << " atoms\n3 atom types\n\n";
   out << -box.half_m << ' ' << box.half_m << " xlo xhi\n" << -box.half_m << ' ' << box.half_m << " ylo yhi\n"
@@ -78,7 +107,7 @@ void write_data_file(const std::filesystem::path& path, const Scene& scene, cons
     out << i + 1 << ' ' << p.vx_mps << ' ' << p.vy_mps << ' ' << p.vz_mps << ' ' << p.wx_rps << ' ' << p.wy_rps << ' '
         << p.wz_rps << "\n";
   }
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  return out.str();
 }
 
 double export_dt_s(const Scene& scene) {
@@ -105,6 +134,11 @@ std::vector<ExportParticle> export_particles(const Scene& scene, int threads) {
   return out;
 }
 
+std::string liggghts_data_text(const Scene& scene, const std::vector<ExportParticle>& particles) {
+  const MeshGeometry g = make_mesh_geometry(scene.mesh, 0.5 * scene.column.diameter_m);
+  return data_file_text(scene, simulation_box(scene, g, particles), particles);
+}
+
 std::string liggghts_deck_text(const Scene& scene, const std::vector<ExportParticle>& particles,
                                const LiggghtsExportOptions& options, double dt_s) {
   const MeshGeometry g = make_mesh_geometry(scene.mesh, 0.5 * scene.column.diameter_m);
@@ -118,7 +152,7 @@ std::string liggghts_deck_text(const Scene& scene, const std::vector<ExportParti
   const WallSection& w = scene.wall;
   const ContactSection& c = scene.contact;
   std::ostringstream d;
-  d << "# LIGGGHTS 3.8 deck written by `sievelab export liggghts` from scene \"" << scene.name << "\".\n"
+  d << "# LIGGGHTS 3.8 deck written by `sievelab export liggghts` from scene \"" << deck_text(scene.name) << "\".\n"
     << "# Run: liggghts -in in.sievelab   or   mpirun -np N liggghts -in in.sievelab (from this folder).\n"
     << "# Particles: " << particles.size() << " (" << small0 << " small, type 1; type 2 large; type 3 = walls),\n"
     << "# " << (scene.particle.empty() ? "the generated bed as settled by sievelab (Simulation::settle)"
@@ -198,26 +232,34 @@ void export_liggghts(const Scene& scene, const std::filesystem::path& out_dir, c
   const double dt_s = export_dt_s(scene);
   const double r_col = 0.5 * scene.column.diameter_m;
   const MeshGeometry g = make_mesh_geometry(scene.mesh, r_col);
-  write_data_file(out_dir / "bed.data", scene, simulation_box(scene, g, particles), particles);
+  record_outputs(out_dir, liggghts_export_files());
+  write_file_atomically(out_dir / "bed.data", data_file_text(scene, simulation_box(scene, g, particles), particles));
   if (g.kind != MeshKind::none) write_ascii_stl(sieve_triangle_mesh(g, r_col, options.chord_error_m), out_dir / "sieve.stl");
   if (scene.column.enabled) {
     const double z0 = std::isfinite(g.bottom_z_m) ? g.bottom_z_m : 0.0;
     write_ascii_stl(column_triangle_mesh(r_col, z0, scene.column.height_m, options.chord_error_m), out_dir / "column.stl");
   }
-  std::ofstream deck(out_dir / "in.sievelab");
-  deck << liggghts_deck_text(scene, particles, options, dt_s);
-  if (!deck) throw std::runtime_error("cannot write " + (out_dir / "in.sievelab").string());
+  write_file_atomically(out_dir / "in.sievelab", liggghts_deck_text(scene, particles, options, dt_s));
+}
+
+const std::vector<std::string>& liggghts_export_files() {
+  static const std::vector<std::string> files{"in.sievelab", "bed.data", "sieve.stl", "column.stl"};
+  return files;
 }
 
 int export_liggghts_command(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir,
-                            double chord_error_m) {
+                            double chord_error_m, bool force) {
   try {
     const LoadedScene loaded = load_scene_file(resolve_scene_argument(scene), sets);
+    const std::string hint = liggghts_run_hint(out_dir);  // refuses a path that is no shell word
+    const FileLock lock = claim_output_folder(out_dir, force, "export", [](const std::filesystem::path& dir) {
+      return std::filesystem::exists(dir / "in.sievelab");
+    });
+    if (force) remove_recorded_outputs(out_dir, liggghts_export_files());
     LiggghtsExportOptions options;
     options.chord_error_m = chord_error_m;
     export_liggghts(loaded.scene, out_dir, options);
-    std::printf("wrote %s/in.sievelab (run: cd %s && mpirun -np N liggghts -in in.sievelab)\n", out_dir.c_str(),
-                out_dir.c_str());
+    std::printf("wrote %s/in.sievelab (run: %s)\n", deck_text(out_dir).c_str(), hint.c_str());
     return kExitOk;
   } catch (const SceneFileError& e) {
     std::fprintf(stderr, "sievelab export: %s\n", e.what());
@@ -225,6 +267,12 @@ int export_liggghts_command(const std::string& scene, const std::vector<std::str
   } catch (const SceneError& e) {
     std::fprintf(stderr, "sievelab export: %s (%s)\n", e.what(), e.key().c_str());
     return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sievelab export: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const WriteError& e) {
+    std::fprintf(stderr, "sievelab export: %s\n", e.what());
+    return kExitWriteFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sievelab export: %s\n", e.what());
     return kExitBadInput;

@@ -22,6 +22,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/model/scene.hpp"
@@ -41,15 +42,38 @@ struct LiggghtsExportOptions {
 // The particles at t = 0: explicit ones as given, or the generated bed after sievelab settles it.
 std::vector<ExportParticle> export_particles(const Scene& scene, int threads);
 
+// User text (the scene's name) as it may appear in a deck's comment or the data file's title:
+// printable ASCII on one line (a control byte or a non-ASCII byte becomes '?', a double quote
+// a single one, a trailing '&', which would join the next line, is followed by '?'). No text
+// from the user reaches a deck or data file another way: every other line is a number or
+// one of the exporter's own words.
+std::string deck_text(std::string_view user_text);
+
+// The LIGGGHTS commands the deck is written with (every non-comment line starts with one).
+const std::vector<std::string>& liggghts_deck_commands();
+
+// The files export_liggghts writes (a --force export removes the recorded ones first).
+const std::vector<std::string>& liggghts_export_files();
+
+// The shell line that runs the deck from out_dir (the path shell-quoted; a path with a
+// control character is refused: UsageError).
+std::string liggghts_run_hint(const std::filesystem::path& out_dir);
+
+// bed.data's text (pure: no I/O) for the given particles.
+std::string liggghts_data_text(const Scene& scene, const std::vector<ExportParticle>& particles);
+
 // The deck text (pure: no I/O), for the given particles (their count and small count).
 std::string liggghts_deck_text(const Scene& scene, const std::vector<ExportParticle>& particles,
                                const LiggghtsExportOptions& options, double dt_s);
 
-// Writes DIR/{in.sievelab, bed.data, sieve.stl, column.stl}. Throws std::runtime_error.
+// Writes DIR/{in.sievelab, bed.data, sieve.stl, column.stl}, each atomically. Throws
+// std::runtime_error (WriteError: a file could not be written).
 void export_liggghts(const Scene& scene, const std::filesystem::path& out_dir, const LiggghtsExportOptions& options);
 
-// The CLI subcommand (exit status as DESIGN.md: 0 ok, 2 bad input).
+// The CLI subcommand (exit status as DESIGN.md: 0 ok, 2 bad input, 1 a file not written). DIR
+// is locked and must be new, empty or hold an earlier export (in.sievelab) unless force
+// (app/outputs/output_folder.hpp).
 int export_liggghts_command(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir,
-                            double chord_error_m);
+                            double chord_error_m, bool force);
 
 }  // namespace sievelab

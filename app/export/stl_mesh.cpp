@@ -2,12 +2,13 @@
 #include "app/export/stl_mesh.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
+#include "app/outputs/atomic_write.hpp"
 #include "core/mesh/bead_mesh.hpp"
 
 namespace sievelab {
@@ -169,8 +170,7 @@ TriangleMesh column_triangle_mesh(double radius_m, double z0_m, double z1_m, dou
 }
 
 void write_ascii_stl(const TriangleMesh& mesh, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  std::ostringstream out;
   out << std::setprecision(9) << "solid " << mesh.name << "\n";
   for (const StlTriangle& t : mesh.triangles) {
     Vec3 n = (t.b - t.a).cross(t.c - t.a);
@@ -180,7 +180,7 @@ void write_ascii_stl(const TriangleMesh& mesh, const std::filesystem::path& path
     out << "    endloop\n  endfacet\n";
   }
   out << "endsolid " << mesh.name << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace sievelab

@@ -28,21 +28,18 @@ class Line {
 }  // namespace
 
 CsvFile::CsvFile(const std::filesystem::path& path, const std::string& header, bool append)
-    : path_(path), out_(path, std::ios::binary | (append ? std::ios::app : std::ios::trunc)) {
-  if (!out_) throw std::runtime_error("cannot create " + path.string());
+    : out_(path, append ? OutputStream::Mode::append : OutputStream::Mode::create) {
   if (append) return;
   add_line(header);
   flush();
 }
 
 void CsvFile::add_line(const std::string& line) {
-  out_ << line << '\n';
+  out_.write(line);
+  out_.write("\n");
 }
 
-void CsvFile::flush() {
-  out_.flush();
-  if (!out_) throw std::runtime_error("cannot write " + path_.string());
-}
+void CsvFile::flush() { out_.flush(); }
 
 std::string timeseries_line(const Sample& s) {
   Line line;

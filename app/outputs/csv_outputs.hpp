@@ -3,26 +3,26 @@
 // every sample it computed.
 #pragma once
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "app/outputs/atomic_write.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/sim/snapshot.hpp"
 
 namespace sievelab {
 
-// One CSV file: the header at open, then whole lines; throws std::runtime_error on I/O failure.
-// append: continue an existing file (a resumed run, app/commands/run_resume.hpp), no header written.
+// One CSV file: the header at open, then whole lines; throws WriteError (app/outputs/atomic_write.hpp)
+// on I/O failure. A new file is created exclusively (it must not exist); append: continue an
+// existing file (a resumed run, app/commands/run_resume.hpp), no header written.
 class CsvFile {
  public:
   CsvFile(const std::filesystem::path& path, const std::string& header, bool append = false);
   void add_line(const std::string& line);  // without the newline
   void flush();                            // after each sample
-  const std::filesystem::path& path() const { return path_; }
+  const std::filesystem::path& path() const { return out_.path(); }
  private:
-  std::filesystem::path path_;
-  std::ofstream out_;
+  OutputStream out_;
 };
 
 // timeseries.csv: one line per sample.

@@ -1,10 +1,9 @@
 #include "app/outputs/summary_json.hpp"
 
-#include <fstream>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "app/outputs/atomic_write.hpp"
 #include "core/sim/energy.hpp"
 #include "core/util/cpu_clones.hpp"
 
@@ -90,14 +89,7 @@ std::string summary_json_text(const RunSummary& s) {
 }
 
 void write_summary(const std::filesystem::path& path, const RunSummary& summary) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << summary_json_text(summary);
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
+  write_file_atomically(path, summary_json_text(summary));
 }
 
 }  // namespace sievelab

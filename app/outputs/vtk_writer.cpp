@@ -110,9 +110,9 @@ VtkSeries::VtkSeries(const fs::path& dir, double every_s, const SieveDrawing& dr
       continue;
     if (index >= dumps()) fs::remove(file.path());
   }
-  CsvFile rewritten(times, kTimesHeader);
-  for (const Entry& e : entries_) rewritten.add_line(format_number(e.t_s) + "," + std::to_string(e.index));
-  rewritten.flush();
+  std::string rewritten = std::string(kTimesHeader) + "\n";
+  for (const Entry& e : entries_) rewritten += format_number(e.t_s) + "," + std::to_string(e.index) + "\n";
+  write_file_atomically(times, rewritten);
   if (!entries_.empty()) next_due_s_ = (std::floor(resume_t_s / every_s_ + 1e-6) + 1) * every_s_;
   write_collection();
 }
@@ -132,9 +132,9 @@ void VtkSeries::after_step(const Simulation& sim) {
   write_file_atomically(dir_ / name("sieve", index), cells_vtu_text(sieve_cells(drawing_, sim.mesh_z_m())));
   entries_.push_back({t, index});
   {
-    std::ofstream times(dir_ / kTimesFile, std::ios::app);
-    times << format_number(t) << ',' << index << '\n';
-    if (!times) throw std::runtime_error("cannot write " + (dir_ / kTimesFile).string());
+    OutputStream times(dir_ / kTimesFile, OutputStream::Mode::append);
+    times.write(format_number(t) + "," + std::to_string(index) + "\n");
+    times.flush();
   }
   next_due_s_ = every_s_ > 0 ? (std::floor(t / every_s_ + 1e-6) + 1) * every_s_ : t;
   write_collection();

@@ -5,9 +5,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
+#include "app/outputs/atomic_write.hpp"
 #include "app/outputs/number_format.hpp"
+#include "app/outputs/output_folder.hpp"
 #include "app/scene/presets.hpp"
 #include "app/report/report_figures.hpp"
 #include "app/report/report_html.hpp"
@@ -185,10 +188,10 @@ int write_report(const fs::path& sweep_dir, const fs::path& out, const std::stri
     for (const ReportRun& r : p.runs)
       if (!r.finished) data.notes.push_back(p.name + " seed " + std::to_string(r.seed) + ": " + r.status +
                                             " (left out of the curves)");
-  std::ofstream html(out / "index.html");
-  html << report_html(data);
-  if (!html) {
-    std::fprintf(stderr, "%s: %s: cannot write\n", kLabel, (out / "index.html").string().c_str());
+  try {
+    write_file_atomically(out / "index.html", report_html(data));
+  } catch (const WriteError& e) {
+    std::fprintf(stderr, "%s: %s\n", kLabel, e.what());
     return 1;
   }
   if (!quiet) std::printf("%s: %s\n", kLabel, (out / "index.html").string().c_str());
@@ -212,21 +215,27 @@ int report_command(const ReportOptions& options) {
     return kExitBadInput;
   }
   const fs::path out(options.out_dir);
+  std::optional<FileLock> lock;  // on out, for the whole report
+  const auto claim = [&] {
+    try {
+      lock.emplace(claim_output_folder(out, options.force, "report", [](const fs::path& dir) {
+        return fs::exists(dir / "index.html") || fs::exists(dir / "runs");
+      }));
+      return true;
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "%s: %s\n", kLabel, e.what());
+      return false;
+    }
+  };
   if (fs::is_directory(options.source) && fs::exists(fs::path(options.source) / "sweep.json"))
-    return write_report(options.source, out, options.source, options.quiet);
+    return claim() ? write_report(options.source, out, options.source, options.quiet) : kExitBadInput;
   const std::vector<std::string> scenes = report_scenes(options.source);
   if (scenes.empty()) {
     std::fprintf(stderr, "%s: %s: not a sweep folder (no sweep.json), a figure (no preset %s_*) or a preset/scene "
                  "(see `sievelab presets`)\n", kLabel, options.source.c_str(), options.source.c_str());
     return kExitBadInput;
   }
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_empty(out, ec) && !fs::exists(out / "index.html") && !fs::exists(out / "runs") &&
-      !options.force) {
-    std::fprintf(stderr, "%s: --out %s: folder is not empty and holds no report; refusing to write into it (use "
-                 "--force)\n", kLabel, options.out_dir.c_str());
-    return kExitBadInput;
-  }
+  if (!claim()) return kExitBadInput;
   SweepPlan plan;
   plan.label = kLabel;
   plan.scene = options.source;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "app/outputs/atomic_write.hpp"
 #include "app/outputs/number_format.hpp"
 #include "app/scene/scene_file.hpp"
 #include "app/scene/scene_keys.hpp"
@@ -76,10 +77,7 @@ std::string scene_to_toml(const Scene& scene) {
 }
 
 void save_scene(const Scene& scene, const std::filesystem::path& path) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << scene_to_toml(scene);
-  file.close();
-  if (!file) throw std::runtime_error("cannot write the scene file " + path.string());
+  write_file_atomically(path, scene_to_toml(scene));
 }
 
 }  // namespace sievelab

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/outputs/atomic_write.hpp"
 #include "app/outputs/number_format.hpp"
 
 namespace sievelab {
@@ -104,15 +105,14 @@ std::vector<AggregateRow> aggregate_seeds(const std::vector<Timeseries>& runs) {
 }
 
 void write_aggregate_csv(const std::filesystem::path& path, const std::vector<PointCurve>& curves) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  std::ostringstream out;
   out << kAggregateHeader << '\n';
   for (const PointCurve& c : curves)
     for (const AggregateRow& r : c.rows)
       out << '"' << c.point << "\"," << format_number(r.t_s) << ',' << r.residue.n << ',' << field(r.residue.mean)
           << ',' << field(r.residue.std) << ',' << field(r.blocked_fraction.mean) << ','
           << field(r.blocked_fraction.std) << '\n';
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  write_file_atomically(path, out.str());
 }
 
 std::vector<PointCurve> read_aggregate_csv(const std::filesystem::path& path) {

@@ -4,8 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
+#include "app/outputs/atomic_write.hpp"
+#include "app/outputs/output_folder.hpp"
 #include "app/scene/presets.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/scene/scene_file.hpp"
@@ -33,22 +37,20 @@ bool run_finished(const SweepJob& job) {
   }
 }
 
-// A sweep's folder: new, empty, an earlier sweep's (continued), or one that holds only this
-// grid's point folders (a sweep.json lost, runs made by hand); anything else needs --force.
-void check_sweep_dir(const fs::path& dir, const std::vector<SweepPoint>& points, bool force) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw UsageError("--out " + dir.string() + ": exists and is not a folder");
-  if (force || fs::exists(dir / "sweep.json")) return;
-  const auto ours = [&](const fs::directory_entry& e) {
-    const std::string name = e.path().filename().string();
-    for (const SweepPoint& p : points)
-      if (name == p.name || name == "aggregate.csv") return true;
-    return false;
+// Whether a sweep's folder holds an earlier sweep (continued) or only this grid's point folders
+// (a sweep.json lost, runs made by hand).
+HoldsOurOutputs holds_sweep(const std::vector<SweepPoint>& points) {
+  return [&points](const fs::path& dir) {
+    if (fs::exists(dir / "sweep.json")) return true;
+    const auto ours = [&](const fs::directory_entry& e) {
+      const std::string name = e.path().filename().string();
+      if (name == kLockFileName || name == kOutputRecordName || name == "aggregate.csv") return true;
+      for (const SweepPoint& p : points)
+        if (name == p.name || name == p.name + ".log") return true;
+      return false;
+    };
+    return std::all_of(fs::directory_iterator(dir), fs::directory_iterator(), ours);
   };
-  if (!std::all_of(fs::directory_iterator(dir), fs::directory_iterator(), ours))
-    throw UsageError("--out " + dir.string() + ": folder is not empty and holds no sweep; refusing to write into it "
-                     "(use --force)");
 }
 
 ordered_json sweep_json(const SweepPlan& plan, const std::vector<SweepJob>& jobs, const std::vector<JobResult>& results,
@@ -79,10 +81,8 @@ ordered_json sweep_json(const SweepPlan& plan, const std::vector<SweepJob>& jobs
   return j;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+void write_text(const fs::path& path, const std::string& text, bool executable = false) {
+  write_file_atomically(path, text, executable);
 }
 
 // Every point's scene resolved once with its overrides: a bad key or value stops the sweep
@@ -114,8 +114,7 @@ void write_job_files(const fs::path& dir, const std::vector<SweepJob>& jobs) {
              "#SBATCH --output=slurm-%A_%a.out\n"
              "set -euo pipefail\n"
              "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + jobs_path + ")\n"
-             "eval \"$line\"\n");
-  fs::permissions(dir / "slurm.sh", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+             "eval \"$line\"\n", true);
 }
 
 }  // namespace
@@ -168,11 +167,12 @@ int execute_sweep(const SweepPlan& plan, const std::string& dir_text, int parall
                   bool quiet) {
   const fs::path dir = fs::absolute(dir_text);
   JobSettings settings;
+  std::optional<FileLock> lock;  // on dir, for the whole sweep
   try {
     if (plan.seeds < 1) throw UsageError("--seeds must be at least 1");
     if (parallel < 1) throw UsageError("-j must be at least 1");
-    check_sweep_dir(dir, plan.points, force);
     const std::uint64_t first_seed = resolve_points(plan);
+    lock.emplace(claim_output_folder(dir, force, "sweep", holds_sweep(plan.points)));
     for (int k = 0; k < plan.seeds; ++k) settings.seeds.push_back(first_seed + k);
   } catch (const std::exception& e) {  // SceneFileError, UsageError
     std::fprintf(stderr, "%s: %s\n", plan.label.c_str(), e.what());
@@ -186,9 +186,15 @@ int execute_sweep(const SweepPlan& plan, const std::string& dir_text, int parall
   for (SweepPoint& p : points)  // a scene file is found from anywhere (jobs.txt, Slurm)
     if (fs::exists(p.scene)) p.scene = fs::absolute(p.scene).string();
   const std::vector<SweepJob> jobs = make_jobs(points, settings);
+  try {  // every command must fit on one shell line (jobs.txt, slurm.sh, sweep.json)
+    for (const SweepJob& job : jobs) shell_command(job.argv);
+    shell_quote(dir.string());
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n", plan.label.c_str(), e.what());
+    return kExitBadInput;
+  }
   std::vector<JobResult> results(jobs.size());
   try {
-    fs::create_directories(dir);
     write_text(dir / "sweep.json", sweep_json(plan, jobs, results, dir.string()).dump(2) + "\n");
     if (emit_jobs) {
       write_job_files(dir, jobs);

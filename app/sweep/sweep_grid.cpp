@@ -102,6 +102,12 @@ std::vector<SweepJob> make_jobs(const std::vector<SweepPoint>& points, const Job
 }
 
 std::string shell_quote(const std::string& word) {
+  // inside single quotes a newline is kept as it is: a job file's line would become two
+  for (const char c : word)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw UsageError("a command-line word holds a control character (a newline?), which a one-line shell "
+                       "command cannot carry (" + std::to_string(word.size()) + " bytes, starting '" +
+                       word.substr(0, word.find_first_of("\n\r\t")).substr(0, 40) + "')");
   const bool safe = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_-.,/=:+@%").find(c) != std::string_view::npos;
   });

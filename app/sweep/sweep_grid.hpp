@@ -56,7 +56,9 @@ struct JobSettings {
 // Point-major: every seed of point 0, then of point 1, ...
 std::vector<SweepJob> make_jobs(const std::vector<SweepPoint>& points, const JobSettings& settings);
 
-// A shell word: as is when it is safe, else in single quotes ('\'' for a quote inside).
+// A shell word: as is when it is safe, else in single quotes ('\'' for a quote inside). A word
+// with a control character (a newline would split jobs.txt's one command a line) is refused:
+// UsageError.
 std::string shell_quote(const std::string& word);
 std::string shell_command(const std::vector<std::string>& argv);
 

@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <fstream>
 #include <sstream>
-#include <system_error>
 #include <vector>
 
 #include "core/sim/world.hpp"
@@ -198,19 +196,8 @@ Saved parse_payload(ByteReader& in) {
   return s;
 }
 
-std::vector<char> read_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw StateFileError("no state file " + path.string() + " (a run writes it at its end, on Ctrl-C and at "
-                         "each checkpoint)");
-  std::ifstream in(path, std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.eof() && in.fail()) throw StateFileError("cannot read the state file " + path.string());
-  return bytes;
-}
-
 // Header checks, then the payload (its checksum first).
-Saved parse_file(const std::vector<char>& bytes, const std::string& where) {
+Saved parse_bytes(std::string_view bytes, const std::string& where) {
   if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw StateFileError(where + " is not a sievelab state file (no SIEVSTAT header)");
   ByteReader head(bytes.data() + sizeof kMagic, kHeaderBytes - sizeof kMagic);
@@ -289,7 +276,7 @@ std::string scene_text_differences(const std::string& saved, const std::string& 
   return out;
 }
 
-void write_state_file(const World& w, const std::filesystem::path& path, const std::string& scene_text) {
+std::string state_bytes(const World& w, const std::string& scene_text) {
   const std::vector<char> payload = payload_of(w, scene_text);
   Fnv h;
   h.bytes(payload.data(), payload.size());
@@ -299,23 +286,13 @@ void write_state_file(const World& w, const std::filesystem::path& path, const s
   head.put(kByteOrderMark);
   head.put<std::uint64_t>(payload.size());
   head.put(h.get());
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(head.bytes().data(), static_cast<std::streamsize>(head.bytes().size()));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.close();
-    if (!out) throw StateFileError("cannot write the state file " + tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw StateFileError("cannot write the state file " + path.string() + ": " + ec.message());
+  std::string bytes(head.bytes().begin(), head.bytes().end());
+  bytes.append(payload.data(), payload.size());
+  return bytes;
 }
 
-void read_state_file(World& w, const std::filesystem::path& path, const std::string& scene_text) {
-  const std::string where = "state file " + path.string();
-  Saved saved = parse_file(read_file(path), where);
+void read_state_bytes(World& w, std::string_view bytes, const std::string& scene_text, const std::string& where) {
+  Saved saved = parse_bytes(bytes, where);
   if (saved.scene_text != scene_text)
     throw StateFileError(where + " was saved for a different scene or overrides: " +
                          scene_text_differences(saved.scene_text, scene_text));

@@ -1,4 +1,4 @@
-// The state file: everything that determines a simulation's future, saved so that a run can
+// The state (a file's bytes): everything that determines a simulation's future, saved so that a run can
 // stop and continue later bit for bit (`sievelab run --resume`): run to T, save, load, run on
 // to 2T gives the same state_hash as running to 2T at once.
 //
@@ -16,8 +16,8 @@
 // ids. A list that comes out different (an engine changed since the save) is refused.
 #pragma once
 #include <cstdint>
-#include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "core/io/binary_stream.hpp"
 
@@ -27,14 +27,15 @@ class World;
 
 inline constexpr std::uint32_t kStateFormatVersion = 1;
 
-// Written to path + ".tmp" and renamed: a reader never sees half a file. scene_text identifies
-// the scene (the CLI gives the resolved scene as TOML); loading compares it line by line.
-// Throws StateFileError when the file cannot be written.
-void write_state_file(const World& w, const std::filesystem::path& path, const std::string& scene_text);
+// The state file's bytes (the core writes no file: app/outputs/state_io.hpp stores them).
+// scene_text identifies the scene (the CLI gives the resolved scene as TOML); loading compares
+// it line by line.
+std::string state_bytes(const World& w, const std::string& scene_text);
 
-// Replaces w's state by the file's. w must be built from the same scene (its model is kept).
-// Throws StateFileError; then w is unchanged.
-void read_state_file(World& w, const std::filesystem::path& path, const std::string& scene_text);
+// Replaces w's state by the one in bytes. w must be built from the same scene (its model is
+// kept). where names the bytes' origin in messages ("state file OUT/state.bin"). Throws
+// StateFileError; then w is unchanged.
+void read_state_bytes(World& w, std::string_view bytes, const std::string& scene_text, const std::string& where);
 
 // "[section] key = saved value, now key = new value" for the first few lines that differ
 // (empty when the texts are equal); a section header line "[name]" names what follows.

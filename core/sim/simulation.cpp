@@ -164,11 +164,11 @@ std::uint64_t Simulation::state_hash() const {
   return h.get();
 }
 
-void Simulation::save_state(const std::filesystem::path& path, const std::string& scene_text) const {
-  write_state_file(*world_, path, scene_text);
+std::string Simulation::save_state_bytes(const std::string& scene_text) const {
+  return state_bytes(*world_, scene_text);
 }
-void Simulation::load_state(const std::filesystem::path& path, const std::string& scene_text) {
-  read_state_file(*world_, path, scene_text);
+void Simulation::load_state_bytes(std::string_view bytes, const std::string& scene_text, const std::string& where) {
+  read_state_bytes(*world_, bytes, scene_text, where);
 }
 
 std::vector<Simulation::ParticleRow> Simulation::particle_rows() const {

@@ -2,7 +2,7 @@
 // stepped with a fixed dt. The only object the faces (CLI, window, benchmarks) talk to.
 #pragma once
 #include <cstdint>
-#include <filesystem>
+#include <string_view>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -113,12 +113,13 @@ class Simulation {
   Snapshot snapshot() const;                        // a copy for viewers
   std::uint64_t state_hash() const;                 // FNV-1a over the full state's bits
 
-  // The whole state to a file and back (core/io/state_file.hpp): a loaded state steps on bit
-  // for bit as if the run had never stopped. scene_text names the scene (the CLI passes the
-  // resolved scene as TOML); a file saved for another text is refused. load_state needs a
-  // Simulation built from the same scene and throws StateFileError (state unchanged then).
-  void save_state(const std::filesystem::path& path, const std::string& scene_text) const;
-  void load_state(const std::filesystem::path& path, const std::string& scene_text);
+  // The whole state to bytes and back (core/io/state_file.hpp; app/outputs/state_io.hpp keeps
+  // them in files): a loaded state steps on bit for bit as if the run had never stopped.
+  // scene_text names the scene (the CLI passes the resolved scene as TOML); a state saved for
+  // another text is refused. load_state_bytes needs a Simulation built from the same scene and
+  // throws StateFileError (state unchanged then); where names the bytes' origin in messages.
+  std::string save_state_bytes(const std::string& scene_text) const;
+  void load_state_bytes(std::string_view bytes, const std::string& scene_text, const std::string& where = "state");
 
   // Per-particle state (ids, positions, velocities, angular velocities), for particles.csv
   // and the VTK dumps, ordered by id (memory order is the list rebuild's cell order)

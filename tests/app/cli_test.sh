@@ -167,6 +167,136 @@ resume)
   [ "$(hash crash/summary.json)" = "$(hash longer/summary.json)" ] || fail "extended run: state hash differs"
   cmp -s longer/timeseries.csv crash/timeseries.csv || fail "extended run: timeseries.csv differs"
   ;;
+export_injection)
+  # The scene's name is user text: a newline in it must not become a line of the deck (where
+  # LIGGGHTS would run `shell ...`) or of the data file; the shell line printed names the
+  # folder quoted; a folder name with a newline is refused (no shell line can carry it).
+  expect 0 "$bin" export liggghts "$scenes/drop.toml" --set 'name="x\nshell touch PWNED\n#"' --out d
+  [ -s d/in.sievelab ] || fail "no deck"
+  grep -q '^shell' d/in.sievelab && fail "the deck runs a shell command: $(grep -n shell d/in.sievelab)"
+  # every non-comment line starts with a command of the exporter's own list
+  awk 'NF && $1 !~ /^#/ && $1 !~ /^(atom_style|atom_modify|boundary|newton|communicate|units|processors|read_data|neighbor|neigh_modify|fix|pair_style|pair_coeff|timestep|group|variable|thermo_style|thermo_modify|thermo|run)$/ { print; bad = 1 } END { exit bad }' d/in.sievelab || fail "a deck line that the exporter did not write"
+  [ "$(sed -n 2p d/bed.data)" = "" ] || fail "bed.data's title spans lines: $(head -3 d/bed.data)"
+  mentions out.txt "cd d && mpirun"
+  expect 0 "$bin" export liggghts "$scenes/drop.toml" --out "my deck"; mentions out.txt "cd 'my deck' && mpirun"
+  expect 2 "$bin" export liggghts "$scenes/drop.toml" --out "$(printf 'a\nb')"; mentions err.txt "control character"
+  # a folder of other files is not written into without --force; --force keeps them
+  mkdir notes && echo mine >notes/mine.txt
+  expect 2 "$bin" export liggghts "$scenes/drop.toml" --out notes; mentions err.txt "not empty"
+  expect 0 "$bin" export liggghts "$scenes/drop.toml" --out notes --force
+  [ "$(cat notes/mine.txt)" = mine ] || fail "--force export changed a file it did not write"
+  expect 2 "$bin" sweep drop --set "$(printf 'name="a\nb"')" --out jobs --emit-jobs; mentions err.txt "control character"
+  ;;
+folder_lock)
+  # A folder held by another command (its lock, DIR/.sievelab.lock) is refused with exit 2
+  # naming the folder, by every command that writes one; the held folder is not changed.
+  sc="$scenes/drop.toml"
+  expect 0 "$bin" run "$sc" --out o --quiet --threads 1
+  before=$(cd o && md5sum ./* | sort)
+  flock o/.sievelab.lock sleep 30 &
+  holder=$!
+  for _ in $(seq 1 100); do flock -n o/.sievelab.lock true || break; sleep 0.05; done
+  expect 2 "$bin" run "$sc" --out o --force --threads 1; mentions err.txt "--out o: another sievelab command"
+  expect 2 "$bin" run "$sc" --out o --resume --set time.duration_s=0.04; mentions err.txt "another sievelab command"
+  expect 2 "$bin" sweep drop --out o --force -q; mentions err.txt "another sievelab command"
+  expect 2 "$bin" export liggghts "$sc" --out o --force; mentions err.txt "another sievelab command"
+  expect 2 "$bin" converge "$sc" --out o --force --dt 1e-5; mentions err.txt "another sievelab command"
+  [ "$before" = "$(cd o && md5sum ./* | sort)" ] || fail "a refused command changed the held folder"
+  kill $holder; wait $holder 2>/dev/null
+  # two runs at once into one folder: one of them is refused, the folder holds one run's files
+  "$bin" run "$sc" --out two --threads 1 --quiet --set time.duration_s=2 >a.txt 2>&1 &
+  first=$!
+  for _ in $(seq 1 200); do [ -f two/timeseries.csv ] && break; sleep 0.05; done
+  expect 2 "$bin" run "$sc" --out two --force --threads 1 --set vibration.frequency_hz=30
+  mentions err.txt "another sievelab command"
+  kill -INT $first; wait $first
+  mentions two/summary.json '"overrides": [
+    "time.duration_s=2"'
+  # a settled-bed cache entry being stored by another run is left to it (never written twice)
+  bed="$scenes/resume_bed.toml"
+  expect 0 "$bin" run "$bed" --out c1 --quiet --set time.duration_s=0.01
+  entry=$(ls bed-cache/*.bed) && rm "$entry"
+  flock "$entry.lock" sleep 60 &
+  holder=$!
+  for _ in $(seq 1 100); do flock -n "$entry.lock" true || break; sleep 0.05; done
+  expect 0 "$bin" run "$bed" --out c2 --quiet --set time.duration_s=0.01
+  mentions err.txt "another run is storing the same bed"
+  [ ! -e "$entry" ] || fail "the entry was written while another run held its lock"
+  kill $holder; wait $holder 2>/dev/null
+  ;;
+force_keeps_user_files)
+  # --force removes only what a run wrote there (the folder's record, .sievelab-outputs): a
+  # user's own file of an output's name is refused, named, and left as it was.
+  mkdir o && echo '{"mine": true}' >o/summary.json && echo notes >o/notes.txt
+  expect 2 "$bin" run "$scenes/drop.toml" --out o --force --quiet
+  mentions err.txt "o/summary.json was not written by a sievelab run"
+  [ "$(cat o/summary.json)" = '{"mine": true}' ] || fail "--force replaced the user's summary.json"
+  rm o/summary.json
+  expect 0 "$bin" run "$scenes/drop.toml" --out o --force --quiet
+  expect 0 "$bin" run "$scenes/drop.toml" --out o --force --quiet --set output.particles=false
+  [ ! -e o/particles.csv ] || fail "--force kept the previous run's particles.csv"
+  [ "$(cat o/notes.txt)" = notes ] || fail "--force changed notes.txt"
+  ;;
+symlink_temporaries)
+  # A link (or a file) left at an output's old temporary name is never written through or
+  # removed: the writers create their temporaries exclusively under names of their own.
+  expect 0 "$bin" run "$scenes/drop.toml" --out o --quiet
+  echo outside >outside.txt
+  for f in state.bin summary.json timeseries.csv apertures.csv; do ln -s ../outside.txt "o/$f.tmp"; done
+  expect 0 "$bin" run "$scenes/drop.toml" --out o --force --quiet
+  [ "$(cat outside.txt)" = outside ] || fail "a writer followed a link out of the folder: $(head -c 80 outside.txt)"
+  [ -L o/state.bin.tmp ] || fail "the link at state.bin.tmp was removed"
+  mentions o/summary.json '"partial": false'
+  ;;
+full_disk)
+  # A write that fails (here: past the file size limit, ulimit -f, EFBIG) ends the run with
+  # exit 1 and a message naming the file and the cause; no temporary is left behind.
+  (ulimit -f 24; exec "$bin" run "$scenes/drop.toml" --out o --quiet --threads 1 --set time.duration_s=2) >out.txt 2>err.txt
+  status=$?
+  [ $status -eq 1 ] || fail "exit $status with a full disk, wanted 1: $(head -c 300 err.txt)"
+  mentions err.txt "cannot write o/particles.csv: file too large"
+  [ -z "$(ls -a o | grep '\.tmp')" ] || fail "temporaries left: $(ls -a o)"
+  mentions o/summary.json '"partial": true'
+  mentions o/summary.json 'file too large'
+  # a whole-file write that fails (state.bin, larger than the limit) removes its temporary
+  (ulimit -f 8; exec "$bin" run "$scenes/resume_bed.toml" --out s --quiet --threads 1 --set time.duration_s=0.01 --set output.particles=false --no-bed-cache) >out.txt 2>err.txt
+  status=$?
+  [ $status -eq 1 ] || fail "exit $status with a full disk (state.bin), wanted 1: $(head -c 300 err.txt)"
+  mentions err.txt "cannot write s/state.bin: file too large"
+  [ -z "$(ls -a s | grep '\.tmp')" ] || fail "temporaries left: $(ls -a s)"
+  ;;
+sighup)
+  # A closed terminal (SIGHUP) stops a run as SIGTERM and Ctrl-C do: partial outputs,
+  # state.bin and summary.json written, exit 130.
+  "$bin" run "$scenes/drop.toml" --out o --threads 1 --set time.duration_s=1000 --set output.every_s=0.001 >out.txt 2>err.txt &
+  pid=$!
+  for _ in $(seq 1 200); do [ -f o/timeseries.csv ] && [ "$(lines o/timeseries.csv)" -ge 4 ] && break; sleep 0.1; done
+  kill -HUP $pid
+  wait $pid
+  status=$?
+  [ $status -eq 130 ] || fail "a run sent SIGHUP exited $status, wanted 130"
+  [ -s o/state.bin ] || fail "no state.bin after SIGHUP"
+  mentions o/summary.json '"stopped": "interrupted"'
+  ;;
+resume_checks_csv)
+  # Before a resumed run appends, each CSV must end at the saved state: a cut timeseries.csv is
+  # rebuilt from the state (which holds every sample), a cut particles.csv is refused (exit 2,
+  # files unchanged).
+  sc="$scenes/drop.toml"
+  hash() { grep -o '"state_hash": "[0-9a-f]*"' "$1"; }
+  expect 0 "$bin" run "$sc" --out longer --quiet --threads 1 --set time.duration_s=0.04
+  expect 0 "$bin" run "$sc" --out cut --quiet --threads 1
+  head -n 3 cut/timeseries.csv >t && mv t cut/timeseries.csv
+  expect 0 "$bin" run "$sc" --out cut --resume --quiet --set time.duration_s=0.04
+  mentions err.txt "timeseries.csv did not end at the saved state; rewritten"
+  cmp -s longer/timeseries.csv cut/timeseries.csv || fail "the resumed timeseries.csv differs from the longer run's"
+  [ "$(hash cut/summary.json)" = "$(hash longer/summary.json)" ] || fail "state hash differs"
+  expect 0 "$bin" run "$sc" --out cutp --quiet --threads 1
+  head -n 5 cutp/particles.csv >t && mv t cutp/particles.csv && cp -r cutp kept
+  expect 2 "$bin" run "$sc" --out cutp --resume --quiet --set time.duration_s=0.04
+  mentions err.txt "cutp/particles.csv holds"
+  diff -r cutp kept >/dev/null || fail "a refused resume changed the files"
+  ;;
 bed_cache)
   # A settled bed is stored once and found again: a run of the same scene with another vibration
   # loads it and gives the same bits as settling anew (--no-bed-cache). Another bed is another

@@ -1,22 +1,16 @@
-// State files (core/io/state_file.hpp): saving, loading and stepping on gives bit for bit the
+// States as bytes (core/io/state_file.hpp): saving, loading and stepping on gives bit for bit the
 // run that never stopped; damaged, cut or foreign files are refused and change nothing.
 #include "core/io/state_file.hpp"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "core/sim/simulation.hpp"
 #include "core/sim/world.hpp"
 
 namespace sievelab {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A woven bed with friction, small enough to settle in seconds; small spheres fall through it
 // within the first tenths of a second, so the saved state has removed particles.
@@ -33,24 +27,9 @@ Scene woven_bed() {
 
 const char* kSceneText = "[mesh]\nkind = \"woven\"\n[vibration]\nfrequency_hz = 28.0\n";
 
-fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sievelab_state_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-std::vector<char> bytes_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-void write_bytes(const fs::path& path, const std::vector<char>& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
 // The interrupted run's state at t1 and the uninterrupted run's hash and curve at t2.
 struct Reference {
-  fs::path state;
+  std::string state;  // the state's bytes (a file's contents)
   std::uint64_t hash_t2 = 0;
   std::vector<Sample> samples_after_t1;
   int sieved_at_t1 = 0;
@@ -61,13 +40,12 @@ constexpr double kT1 = 0.15, kT2 = 0.3, kEvery = 0.05;
 const Reference& reference() {
   static const Reference ref = [] {
     Reference r;
-    r.state = temp_file("woven.bin");
     Simulation sim(woven_bed(), SimulationOptions{1, false});
     sim.settle();
     sim.sample();
     for (double t = kEvery; t < kT1 + 1e-9; t += kEvery) { sim.run_until(t); sim.sample(); }
     r.sieved_at_t1 = sim.world().state.small_sieved;
-    sim.save_state(r.state, kSceneText);
+    r.state = sim.save_state_bytes(kSceneText);
     for (double t = kT1 + kEvery; t < kT2 + 1e-9; t += kEvery) { sim.run_until(t); r.samples_after_t1.push_back(sim.sample()); }
     r.hash_t2 = sim.state_hash();
     return r;
@@ -80,7 +58,7 @@ TEST(StateFile, LoadAndContinueIsBitwiseTheUninterruptedRun) {
   ASSERT_GT(ref.sieved_at_t1, 0) << "the saved state should hold removed particles";
   for (int threads : {1, 2}) {
     Simulation sim(woven_bed(), SimulationOptions{threads, false});  // a fresh bed, never settled
-    sim.load_state(ref.state, kSceneText);
+    sim.load_state_bytes(ref.state, kSceneText);
     EXPECT_NEAR(sim.time_s(), kT1, 1e-9);
     EXPECT_TRUE(sim.settled());
     EXPECT_EQ(sim.world().state.small_sieved, ref.sieved_at_t1);
@@ -102,16 +80,15 @@ TEST(StateFile, LoadAndContinueIsBitwiseTheUninterruptedRun) {
 // takes most of this test's ~15 s.
 TEST(StateFile, DefaultWovenBedContinuesBitwiseOnTwoThreads) {
   const Scene scene;  // every key at its DESIGN.md default
-  const fs::path path = temp_file("default.bin");
   Simulation run(scene, SimulationOptions{1, false});
   run.settle();
   run.run_until(0.05);
-  run.save_state(path, kSceneText);
+  const std::string state = run.save_state_bytes(kSceneText);
   const std::uint64_t saved_step = run.step_count();
   const int saved_particles = run.particle_count();
   run.run_until(0.1);
   Simulation resumed(scene, SimulationOptions{2, false});
-  resumed.load_state(path, kSceneText);
+  resumed.load_state_bytes(state, kSceneText);
   EXPECT_EQ(resumed.step_count(), saved_step);
   EXPECT_EQ(resumed.particle_count(), saved_particles);
   resumed.run_until(0.1);
@@ -120,12 +97,12 @@ TEST(StateFile, DefaultWovenBedContinuesBitwiseOnTwoThreads) {
 }
 
 // Every refusal leaves the simulation as it was and says what is wrong.
-void expect_refused(const fs::path& path, const std::string& scene_text, const std::string& says) {
+void expect_refused(const std::string& bytes, const std::string& scene_text, const std::string& says) {
   Simulation sim(woven_bed(), SimulationOptions{1, false});
   const std::uint64_t before = sim.state_hash();
   try {
-    sim.load_state(path, scene_text);
-    ADD_FAILURE() << "loaded " << path << ", wanted a refusal mentioning '" << says << "'";
+    sim.load_state_bytes(bytes, scene_text);
+    ADD_FAILURE() << "loaded " << bytes.size() << " bytes, wanted a refusal mentioning '" << says << "'";
   } catch (const StateFileError& e) {
     EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
   }
@@ -135,27 +112,19 @@ void expect_refused(const fs::path& path, const std::string& scene_text, const s
 
 TEST(StateFile, RefusesMissingTruncatedCorruptAndForeignFiles) {
   const Reference& ref = reference();
-  const std::vector<char> good = bytes_of(ref.state);
+  const std::string& good = ref.state;
   ASSERT_GT(good.size(), 1000u);
 
-  expect_refused(temp_file("does_not_exist.bin"), kSceneText, "no state file");
+  for (std::size_t keep : {std::size_t{0}, std::size_t{20}, good.size() / 2, good.size() - 1})
+    expect_refused(good.substr(0, keep), kSceneText, keep < 40 ? "not a sievelab state file" : "truncated");
 
-  for (std::size_t keep : {std::size_t{0}, std::size_t{20}, good.size() / 2, good.size() - 1}) {
-    const fs::path cut = temp_file("cut.bin");
-    write_bytes(cut, std::vector<char>(good.begin(), good.begin() + static_cast<long>(keep)));
-    expect_refused(cut, kSceneText, keep < 40 ? "not a sievelab state file" : "truncated");
-  }
-
-  std::vector<char> flipped = good;
+  std::string flipped = good;
   flipped[flipped.size() / 2] ^= 0x10;
-  const fs::path bad = temp_file("flipped.bin");
-  write_bytes(bad, flipped);
-  expect_refused(bad, kSceneText, "checksum");
+  expect_refused(flipped, kSceneText, "checksum");
 
-  std::vector<char> version = good;
+  std::string version = good;
   version[8] = 99;
-  write_bytes(bad, version);
-  expect_refused(bad, kSceneText, "format version 99");
+  expect_refused(version, kSceneText, "format version 99");
 
   // another scene text: the message names the line that differs, under its section
   const std::string other = "[mesh]\nkind = \"woven\"\n[vibration]\nfrequency_hz = 36.0\n";

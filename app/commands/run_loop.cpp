@@ -1,0 +1,93 @@
+#include "app/commands/run_loop.hpp"
+
+#include <chrono>
+
+#include "app/commands/interrupt_guard.hpp"
+#include "app/outputs/output_folder.hpp"
+
+namespace sievelab {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+fs::path RunOutputs::recorded(const fs::path& dir, const std::string& name) {
+  record_outputs(dir, {name});
+  return dir / name;
+}
+
+RunOutputs::RunOutputs(const fs::path& dir, bool particles, bool append)
+    : timeseries_(recorded(dir, "timeseries.csv"), kTimeseriesHeader, append),
+      blocking_(recorded(dir, "blocking.csv"), kBlockingHeader, append) {
+  if (!particles) return;
+  const bool continued = append && fs::exists(dir / "particles.csv");
+  particles_.emplace(recorded(dir, "particles.csv"), kParticlesHeader, continued);
+}
+
+Sample RunOutputs::record(Simulation& sim) {
+  Sample s = sim.sample();
+  timeseries_.add_line(timeseries_line(s));
+  append_blocking(blocking_, s.t_s, sim.apertures());
+  if (particles_) {
+    append_particles(*particles_, s.t_s, sim.particle_rows());
+    particles_->flush();
+  }
+  blocking_.flush();
+  timeseries_.flush();
+  return s;
+}
+
+bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& summary, ProgressReporter& progress,
+             bool resumed) {
+  const double dt_s = sim.time_step().dt_s;
+  const double every_s = scene.output.every_s;
+  const double end_s = scene.time.duration_s - 0.5 * dt_s;
+  const std::uint64_t first_step = sim.step_count();
+  const auto step_start = Clock::now();
+  progress.start();
+  const auto account = [&] {
+    summary.steps = sim.step_count() - first_step;
+    summary.total_steps = sim.step_count();
+    summary.sim_time_s = sim.time_s();
+    summary.step_wall_time_s = std::chrono::duration<double>(Clock::now() - step_start).count();
+  };
+  const auto record = [&] {
+    summary.final_sample = out.csv.record(sim);
+    ++summary.samples;
+  };
+  const auto pictures = [&] {  // after the sample: a frame shows this step's blocking map
+    if (out.frames) out.frames->after_step(sim);
+    if (out.vtk) out.vtk->after_step(sim);
+  };
+  if (!resumed) record();  // t = 0
+  pictures();
+  // the next sample after now (for a resumed run, the loop's own rule from its last sample)
+  std::uint64_t next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+  bool recorded_last = true;
+  try {
+    while (sim.time_s() < end_s) {
+      if (g_interrupted.load()) {
+        account();
+        return false;
+      }
+      sim.step();
+      recorded_last = false;
+      if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
+        record();
+        recorded_last = true;
+        next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+      }
+      pictures();
+      if (out.checkpoints && out.checkpoints->due(sim.time_s())) out.save_state();
+      progress.update(sim.time_s(), sim.step_count() - first_step);
+    }
+  } catch (const StabilityError&) {
+    account();  // the summary tells how far it got
+    throw;
+  }
+  if (!recorded_last) record();  // the end, when duration_s is not a multiple of every_s
+  account();
+  progress.finish(sim.time_s(), summary.steps);
+  return true;
+}
+
+}  // namespace sievelab
