@@ -80,11 +80,15 @@ if(SIEVELAB_BUILD_APP)
           COMPONENT cli FILES_MATCHING PATTERN "*.toml")
 endif()
 
-# The scene parser's fuzz target (tests/app/CMakeLists.txt runs it for a bounded time).
+# The fuzz targets (tests/app/CMakeLists.txt runs each for a bounded time).
 if(SIEVELAB_BUILD_FUZZ)
   add_executable(scene_parser_fuzz fuzz/scene_parser_fuzz.cpp)
   target_link_libraries(scene_parser_fuzz PRIVATE sievelab_app_lib)
   target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
+  # the LIGGGHTS exporter's user text: no deck line, data line or shell word that it did not write
+  add_executable(liggghts_export_fuzz fuzz/liggghts_export_fuzz.cpp)
+  target_link_libraries(liggghts_export_fuzz PRIVATE sievelab_app_lib)
+  target_link_options(liggghts_export_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
 # ---- GUI (sievelab-gui): owned by the window's engineer --------------------------------------

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "app/cache/bed_cache.hpp"
@@ -157,6 +159,14 @@ std::optional<int> build_simulation(Run& run) {
   return std::nullopt;
 }
 
+// Whether summary.json is a finished run's summary of the state with this hash.
+bool summary_is_final(const fs::path& path, const std::string& state_hash) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("\"partial\": false") != std::string::npos &&
+         text.find("\"state_hash\": \"" + state_hash + "\"") != std::string::npos;
+}
+
 // Stage 3 (--resume): the saved state, and the CSV files checked against it and cut back to
 // its time; an exit status when there is nothing to continue or it cannot be.
 std::optional<int> restore_run(Run& run) {
@@ -178,7 +188,9 @@ std::optional<int> restore_run(Run& run) {
     return 1;
   }
   run.summary.resumed_from_t_s = sim.time_s();
-  if (sim.time_s() >= run.loaded.scene.time.duration_s - 0.5 * sim.time_step().dt_s) {
+  // a run stopped between its last state and its summary.json is finished here (no step left)
+  const bool at_end = sim.time_s() >= run.loaded.scene.time.duration_s - 0.5 * sim.time_step().dt_s;
+  if (at_end && summary_is_final(run.dir / "summary.json", format_hex64(sim.state_hash()))) {
     std::printf("sievelab run: the run in %s is complete (t = %s s); nothing to continue (a longer "
                 "--set time.duration_s goes on from there)\n", run.dir.string().c_str(), short_number(sim.time_s()).c_str());
     return kExitOk;
@@ -288,6 +300,8 @@ void report_done(Run& run, ProgressReporter& progress) {
 }  // namespace
 
 int run_command(const RunOptions& options) {
+  // from the start: a signal while the bed is built or settles stops the run at its first step
+  InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
   Run run(options);
   try {
     open_run(run);
@@ -300,7 +314,6 @@ int run_command(const RunOptions& options) {
     if (const auto status = restore_run(run)) return *status;
   ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, run.loaded.scene.time.duration_s);
   if (const auto status = open_pictures(run, progress)) return *status;
-  InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
   try {
     RunOutputs csv(run.dir, run.loaded.scene.output.particles, options.resume);
     if (!options.resume) settle_bed(run, progress);

@@ -13,6 +13,16 @@ if(TARGET sievelab)
   endforeach()
 endif()
 
+# The soak test: random SIGKILLs and SIGTERMs during a checkpointing run, each resumed, ending
+# bit-identical to the run that never stopped (about a minute; label "slow": the Release stage
+# runs it, the sanitizer stages do not).
+if(TARGET sievelab)
+  add_test(NAME soak.kill_and_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:sievelab>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/soak 45)
+  set_tests_properties(soak.kill_and_resume PROPERTIES LABELS "slow;soak" TIMEOUT 300)
+endif()
+
 # A bounded run of the scene parser's fuzz target (-DSIEVELAB_BUILD_FUZZ=ON, clang): no crash,
 # no hang, no accepted scene that fails to round-trip. New inputs go to the build tree's
 # corpus; the presets and the test scenes seed it. Label "fuzz".
@@ -29,6 +39,17 @@ if(TARGET scene_parser_fuzz)
                    ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/assets/scenes
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds)
   set_tests_properties(fuzz.scene_parser PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
+# The LIGGGHTS exporter over arbitrary scene names and folder paths (same bounds, label "fuzz"):
+# no deck line, data-file line or shell word that the exporter did not write.
+if(TARGET liggghts_export_fuzz)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_export)
+  add_test(NAME fuzz.liggghts_export
+           COMMAND liggghts_export_fuzz -max_total_time=${SIEVELAB_FUZZ_SECONDS} -seed=${SIEVELAB_FUZZ_SEED}
+                   -runs=${SIEVELAB_FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_export ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds_export)
+  set_tests_properties(fuzz.liggghts_export PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
 # The VTK dumps are read back by libxml2 when it is installed (libxml2-dev); the tests that

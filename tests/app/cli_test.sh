@@ -296,6 +296,12 @@ resume_checks_csv)
   expect 2 "$bin" run "$sc" --out cutp --resume --quiet --set time.duration_s=0.04
   mentions err.txt "cutp/particles.csv holds"
   diff -r cutp kept >/dev/null || fail "a refused resume changed the files"
+  # a run killed after its last state but before its summary.json: --resume writes the summary
+  expect 0 "$bin" run "$sc" --out nosummary --quiet --threads 1
+  good=$(hash nosummary/summary.json) && rm nosummary/summary.json
+  expect 0 "$bin" run "$sc" --out nosummary --resume --quiet
+  [ "$(hash nosummary/summary.json 2>/dev/null)" = "$good" ] || fail "no final summary.json after resuming a finished state"
+  mentions nosummary/summary.json '"partial": false'
   ;;
 bed_cache)
   # A settled bed is stored once and found again: a run of the same scene with another vibration
