@@ -118,15 +118,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::size_t data_lines = lines_of(sievelab::liggghts_data_text(scene, particles)).size();
   scene.name = name;
   check_deck(sievelab::liggghts_deck_text(scene, particles, options, 1e-5), deck_lines);
-  const std::vector<std::string> data = lines_of(sievelab::liggghts_data_text(scene, particles));
-  if (data.size() != data_lines) std::abort();
-  for (const char c : data.front())
+  const std::vector<std::string> data_file = lines_of(sievelab::liggghts_data_text(scene, particles));
+  if (data_file.size() != data_lines) std::abort();
+  for (const char c : data_file.front())
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) std::abort();
 
   try {
     const std::string hint = sievelab::liggghts_run_hint(path);
-    const std::vector<std::string> words = sh_words(hint);
-    if (hint.find('\n') != std::string::npos || words.size() < 2 || words[0] != "cd" || words[1] != path) std::abort();
+    const std::string tail = " && mpirun -np N liggghts -in in.sievelab";  // the exporter's own words
+    if (hint.size() < tail.size() || hint.compare(hint.size() - tail.size(), tail.size(), tail) != 0) std::abort();
+    const std::vector<std::string> words = sh_words(hint.substr(0, hint.size() - tail.size()));
+    if (hint.find('\n') != std::string::npos || words != std::vector<std::string>{"cd", path}) std::abort();
   } catch (const sievelab::UsageError&) {
     if (!has_control(path)) std::abort();
   }
