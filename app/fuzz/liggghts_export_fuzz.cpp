@@ -112,7 +112,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::vector<ExportParticle> particles{{0, 0, 0.02, 0, 0, -0.5, 0, 0, 0, 0.005, true},
                                                      {0.01, 0, 0.04, 0, 0, 0, 0, 5, 0, 0.0035, false}};
   sievelab::Scene scene;
-  scene.mesh.kind = sievelab::MeshKind::plate;
+  scene.mesh.kind = sievelab::MeshKind::floor;  // the quickest mesh to build: the text around it is the same
   const sievelab::LiggghtsExportOptions options;
   static const std::size_t deck_lines = lines_of(sievelab::liggghts_deck_text(scene, particles, options, 1e-5)).size();
   static const std::size_t data_lines = lines_of(sievelab::liggghts_data_text(scene, particles)).size();
