@@ -29,6 +29,9 @@ add_library(sievelab_app_lib STATIC
   scene/scene_consistency.cpp
   scene/presets.cpp
   # outputs: CSV, summary.json, VTK, frames, progress, number formats
+  outputs/atomic_write.cpp
+  outputs/output_folder.cpp
+  outputs/state_io.cpp
   outputs/number_format.cpp
   outputs/csv_outputs.cpp
   outputs/summary_json.cpp
@@ -42,6 +45,7 @@ add_library(sievelab_app_lib STATIC
   cache/bed_cache.cpp
   # commands: run (and resume), check and the listings, converge
   commands/run_command.cpp
+  commands/run_loop.cpp
   commands/run_resume.cpp
   commands/info_commands.cpp
   commands/preflight_report.cpp
@@ -88,12 +92,16 @@ if(SIEVELAB_BUILD_APP)
           COMPONENT cli FILES_MATCHING PATTERN "*.toml")
 endif()
 
-# The scene parser's fuzz target (tests/app/CMakeLists.txt runs it for a bounded time).
+# The fuzz targets (tests/app/CMakeLists.txt runs each for a bounded time).
 if(SIEVELAB_BUILD_FUZZ)
   add_executable(scene_parser_fuzz fuzz/scene_parser_fuzz.cpp)
   target_link_libraries(scene_parser_fuzz PRIVATE sievelab_app_lib)
   sievelab_target_defaults(scene_parser_fuzz)
   target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
+  # the LIGGGHTS exporter's user text: no deck line, data line or shell word that it did not write
+  add_executable(liggghts_export_fuzz fuzz/liggghts_export_fuzz.cpp)
+  target_link_libraries(liggghts_export_fuzz PRIVATE sievelab_app_lib)
+  target_link_options(liggghts_export_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
 # ---- GUI (sievelab-gui): owned by the window's engineer --------------------------------------

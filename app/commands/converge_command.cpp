@@ -13,6 +13,7 @@
 #include "app/outputs/progress.hpp"
 #include "app/outputs/csv_outputs.hpp"
 #include "app/outputs/number_format.hpp"
+#include "app/outputs/output_folder.hpp"
 #include "app/scene/presets.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/scene/scene_file.hpp"
@@ -141,6 +142,7 @@ std::string csv_text(std::string s) {  // a status in one CSV field
 
 
 void write_csvs(const fs::path& dir, const std::vector<Row>& rows, bool impact, double every_s) {
+  for (const char* name : {"converge.csv", "runs.csv"}) fs::remove(dir / name);  // a --force study's, replaced
   CsvFile table(dir / "converge.csv", impact ? kImpactHeader : kScreeningHeader);
   for (const Row& r : rows) {
     std::string line = csv_number(r.dt_s) + "," + csv_number(r.skin) + ",";
@@ -196,10 +198,7 @@ LoadedScene check_options(const ConvergeOptions& options) {
   for (double s : options.skins)
     if (!(s > 0)) throw UsageError("--skin: every skin must be > 0 (a fraction of the smallest radius)");
   const fs::path dir = options.out_dir;
-  std::error_code ec;
   if (dir.empty()) throw UsageError("--out DIR is required");
-  if (fs::exists(dir, ec) && !fs::is_empty(dir, ec) && !options.force)
-    throw UsageError("--out " + dir.string() + ": folder is not empty; refusing to overwrite it (use --force)");
   return loaded;
 }
 
@@ -297,8 +296,10 @@ void print_table(const std::vector<Row>& rows, const Row* reference, bool impact
 int converge_command(const ConvergeOptions& options) {
   LoadedScene loaded;
   std::vector<double> dts;
+  std::optional<FileLock> lock;  // on --out, for the whole study
   try {
     loaded = check_options(options);
+    lock.emplace(claim_output_folder(options.out_dir, options.force, "converge"));
     dts = time_step_ladder(loaded.scene, options);
   } catch (const std::exception& e) {  // SceneFileError, UsageError, the scene refused
     std::fprintf(stderr, "sievelab converge: %s\n", e.what());

@@ -2,7 +2,8 @@
 # overwrite, Ctrl-C. Each case of cli_test.sh is one ctest test.
 if(TARGET sievelab)
   set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags
-      installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep bed_cache)
+      installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep bed_cache
+      export_injection folder_lock force_keeps_user_files symlink_temporaries full_disk sighup resume_checks_csv)
   foreach(case IN LISTS cases)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>
@@ -10,6 +11,16 @@ if(TARGET sievelab)
                      $<IF:$<TARGET_EXISTS:sievelab_render>,render,norender> ${PROJECT_BINARY_DIR})
     set_tests_properties(cli.${case} PROPERTIES TIMEOUT 300)
   endforeach()
+endif()
+
+# The soak test: random SIGKILLs and SIGTERMs during a checkpointing run, each resumed, ending
+# bit-identical to the run that never stopped (about a minute; label "slow": the Release stage
+# runs it, the sanitizer stages do not).
+if(TARGET sievelab)
+  add_test(NAME soak.kill_and_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:sievelab>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/soak 45)
+  set_tests_properties(soak.kill_and_resume PROPERTIES LABELS "slow;soak" TIMEOUT 300)
 endif()
 
 # A bounded run of the scene parser's fuzz target (-DSIEVELAB_BUILD_FUZZ=ON, clang): no crash,
@@ -28,6 +39,17 @@ if(TARGET scene_parser_fuzz)
                    ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/assets/scenes
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds)
   set_tests_properties(fuzz.scene_parser PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
+# The LIGGGHTS exporter over arbitrary scene names and folder paths (same bounds, label "fuzz"):
+# no deck line, data-file line or shell word that the exporter did not write.
+if(TARGET liggghts_export_fuzz)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_export)
+  add_test(NAME fuzz.liggghts_export
+           COMMAND liggghts_export_fuzz -max_total_time=${SIEVELAB_FUZZ_SECONDS} -seed=${SIEVELAB_FUZZ_SEED}
+                   -runs=${SIEVELAB_FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_export ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds_export)
+  set_tests_properties(fuzz.liggghts_export PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
 # The VTK dumps are read back by libxml2 when it is installed (libxml2-dev); the tests that
