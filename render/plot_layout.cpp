@@ -265,8 +265,8 @@ PlotPrimitives layout_plot(const PlotSpec& spec, float width_px, float height_px
   for (const PlotSeries& s : spec.series) {
     if (s.previous) continue;
     if (s.markers) add_markers(items, area, s, s.colour, 0.6f * style.font_px);
-    else add_curve(items, area, s, s.colour, style.line_width_px);
-    legend.push_back({s.name, s.colour, style.line_width_px, s.markers});
+    else add_curve(items, area, s, s.colour, s.width_scale * style.line_width_px);
+    if (s.in_legend) legend.push_back({s.name, s.colour, s.width_scale * style.line_width_px, s.markers});
   }
   if (any_previous) legend.push_back({"previous runs", style.previous, style.previous_line_width_px});
 

@@ -29,6 +29,8 @@ struct PlotSeries {
   PlotColour colour;
   bool previous = false;       // an earlier run: drawn thin and behind, one legend entry for all
   bool markers = false;        // one square marker per point, no line (work-precision plots)
+  float width_scale = 1;       // line width relative to the style's (a bold trend over a faint raw curve)
+  bool in_legend = true;
 };
 
 struct AxisRange {

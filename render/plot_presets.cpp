@@ -42,7 +42,44 @@ PlotSpec residue_time_plot(const std::vector<RunCurve>& runs, const std::string&
 }
 
 PlotSpec blocking_time_plot(const std::vector<RunCurve>& runs, const std::string& title) {
-  return time_plot(runs, title, "blocked apertures B (%)", [](const Sample& s) { return 100 * s.blocked_fraction; });
+  PlotSpec spec = time_plot(runs, title, "blocked apertures B (%)", [](const Sample& s) { return 100 * s.blocked_fraction; });
+  std::vector<PlotSeries> out;
+  bool first = true;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    PlotSeries sampled = std::move(spec.series[k]);
+    const RunCurve& run = runs[k];
+    if (run.cycles.empty()) {
+      out.push_back(std::move(sampled));
+      continue;
+    }
+    // each period's statistics at its middle
+    PlotSeries mean, max;
+    for (const CycleSample& c : run.cycles) {
+      const double t = 0.5 * (c.t_start_s + c.t_end_s);
+      mean.xs.push_back(t);
+      mean.ys.push_back(100 * c.blocked_mean);
+      max.xs.push_back(t);
+      max.ys.push_back(100 * c.blocked_max);
+    }
+    mean.colour = max.colour = sampled.colour;
+    mean.previous = max.previous = sampled.previous;
+    mean.name = run.name + (run.previous ? "" : ": mean over each period");
+    mean.width_scale = 1.75f;
+    max.name = "period max (thin), sampled B (faint)";
+    max.width_scale = 0.75f;
+    max.in_legend = first && !run.previous;
+    sampled.colour.a = 0.3f;
+    sampled.width_scale = 0.6f;
+    sampled.in_legend = false;
+    if (!run.previous) {
+      first = false;
+      out.push_back(std::move(sampled));
+      out.push_back(std::move(max));
+    }
+    out.push_back(std::move(mean));
+  }
+  spec.series = std::move(out);
+  return spec;
 }
 
 PlotSpec relative_velocity_plot(const std::vector<RunCurve>& runs, const std::string& title) {

@@ -14,11 +14,14 @@ struct RunCurve {
   std::string name;             // legend entry, e.g. "F = 28 Hz, A = 1.5 mm"
   std::vector<Sample> samples;  // in time order
   bool previous = false;        // an earlier run: grey, behind
+  std::vector<CycleSample> cycles;  // completed vibration periods (blocking plot), may be empty
 };
 
 // Residue R (small particles still above the mesh / at t = 0) against time, y fixed to [0, 1].
 PlotSpec residue_time_plot(const std::vector<RunCurve>& runs, const std::string& title = "Residue of small particles");
-// Blocked apertures in percent of the countable ones against time (the paper's Fig. 13).
+// Blocked apertures in percent of the countable ones against time (the paper's Fig. 13): for a
+// run with periods, the period mean bold and the period maximum thin over the faint sampled
+// B(t) (which swings within each period at Gamma > 1); without, the sampled curve alone.
 PlotSpec blocking_time_plot(const std::vector<RunCurve>& runs, const std::string& title = "Mesh blocking");
 // Mean vz of large minus small particles on the mesh, m/s, against time.
 PlotSpec relative_velocity_plot(const std::vector<RunCurve>& runs,

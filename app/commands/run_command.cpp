@@ -20,6 +20,7 @@
 #include "app/outputs/vtk_writer.hpp"
 #include "core/io/state_file.hpp"
 #include "core/sim/energy.hpp"
+#include "core/sim/sample_clock.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -27,8 +28,11 @@ namespace sievelab {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// summary.json's "last" blocking statistics: the periods ending in the run's last half second.
+constexpr double kBlockingSummaryWindowS = 0.5;
+
 const std::vector<std::string>& run_output_files() {
-  static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "apertures.csv", "particles.csv",
+  static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "cycles.csv", "apertures.csv", "particles.csv",
                                               "summary.json", "residue.png", "blocking.png", "rel_velocity.png",
                                               kStateFileName};
   return files;
@@ -61,10 +65,21 @@ void prepare_out_dir(const fs::path& dir) {
 class RunOutputs {
  public:
   // append: continue the files of a resumed run (cut back to its state's time by the caller)
-  RunOutputs(const fs::path& dir, bool particles, bool append)
+  // cycles.csv is written anew from the periods the simulation holds (a resumed run's state
+  // carries them), then a line per period as each completes.
+  RunOutputs(const fs::path& dir, bool particles, bool append, const Simulation& sim)
       : timeseries_(dir / "timeseries.csv", kTimeseriesHeader, append),
-        blocking_(dir / "blocking.csv", kBlockingHeader, append) {
+        blocking_(dir / "blocking.csv", kBlockingHeader, append),
+        cycles_(dir / "cycles.csv", kCyclesHeader) {
     if (particles) particles_.emplace(dir / "particles.csv", kParticlesHeader, append && fs::exists(dir / "particles.csv"));
+    record_cycles(sim);
+  }
+
+  void record_cycles(const Simulation& sim) {
+    const std::vector<CycleSample>& cycles = sim.cycles();
+    if (cycles.size() == cycles_written_) return;
+    for (; cycles_written_ < cycles.size(); ++cycles_written_) cycles_.add_line(cycles_line(cycles[cycles_written_]));
+    cycles_.flush();
   }
 
   Sample record(Simulation& sim) {  // sample() updates the blocking map first
@@ -83,6 +98,8 @@ class RunOutputs {
  private:
   CsvFile timeseries_;
   CsvFile blocking_;
+  CsvFile cycles_;
+  std::size_t cycles_written_ = 0;
   std::optional<CsvFile> particles_;
 };
 
@@ -109,8 +126,9 @@ struct LoopOutputs {
 };
 
 // Vibrates to duration_s, sampling every every_s: at the first step at or past k * every_s
-// (within half a step, so that a dt dividing every_s samples exactly on the grid). A resumed
-// run has its samples up to now already on disk. Returns false when interrupted (Ctrl-C).
+// (within half a step, so that a dt dividing every_s samples exactly on the grid), or
+// phase-locked after it (core/sim/sample_clock.hpp). A resumed run has its samples up to now
+// already on disk, and the clock goes on from the last of them. Returns false when interrupted (Ctrl-C).
 // Throws StabilityError.
 bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& summary, ProgressReporter& progress,
              bool resumed) {
@@ -136,8 +154,9 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
   };
   if (!resumed) record();  // t = 0
   pictures();
-  // the next sample after now (for a resumed run, the loop's own rule from its last sample)
-  std::uint64_t next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+  SampleClock clock(every_s, dt_s, scene.output.phase_locked, scene.output.phase_deg);
+  const std::vector<Sample>& curve = sim.curve();
+  clock.sampled_at(curve.empty() ? sim.time_s() : curve.back().t_s, sim.vibration_phase_rad());
   bool recorded_last = true;
   try {
     while (sim.time_s() < end_s) {
@@ -147,10 +166,11 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
       }
       sim.step();
       recorded_last = false;
-      if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
+      out.csv.record_cycles(sim);
+      if (clock.due(sim.time_s(), sim.vibration_phase_rad())) {
         record();
         recorded_last = true;
-        next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+        clock.sampled_at(sim.time_s(), sim.vibration_phase_rad());
       }
       pictures();
       if (out.checkpoints && out.checkpoints->due(sim.time_s())) out.save_state();
@@ -160,7 +180,7 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
     account();  // the summary tells how far it got
     throw;
   }
-  if (!recorded_last) record();  // the end, when duration_s is not a multiple of every_s
+  if (!recorded_last) record();  // the end, when duration_s is not a multiple of every_s (or off phase)
   account();
   progress.finish(sim.time_s(), summary.steps);
   return true;
@@ -268,7 +288,9 @@ int run_command(const RunOptions& options) {
   fill_from_simulation(summary, *sim);
   std::unique_ptr<VtkSeries> vtk;
   try {
-    frames = make_frame_sink(options.frames, loaded.scene.output.every_s, options.out_dir);
+    const OutputSection& o = loaded.scene.output;
+    frames = make_frame_sink(options.frames, o.every_s, options.out_dir,
+                             o.phase_locked ? std::optional<double>(o.phase_deg) : std::nullopt);
   } catch (const UsageError& e) {  // e.g. no GL context could be made
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     return kExitBadInput;
@@ -288,12 +310,14 @@ int run_command(const RunOptions& options) {
   const auto account_state = [&] {  // the summary's record of the state it ends with
     summary.state_hash = format_hex64(sim->state_hash());
     summary.samples = sim->snapshot().curve.size();
+    summary.blocking = sim->blocking_summary(kBlockingSummaryWindowS);
+    summary.bed_bottom = summarise_bed_bottom(sim->curve());
   };
   InterruptGuard interrupt_guard(InterruptGuard::Second::kills);
   try {
     if (options.resume) cut_outputs_to(dir, sim->time_s());
     else prepare_out_dir(dir);
-    RunOutputs outputs(dir, loaded.scene.output.particles, options.resume);
+    RunOutputs outputs(dir, loaded.scene.output.particles, options.resume, *sim);
     if (!options.resume) {
       const auto settle_start = Clock::now();
       const BedCache::Settled bed = BedCache(options.bed_cache_dir).settle(*sim, loaded.scene, [&] {
@@ -311,6 +335,7 @@ int run_command(const RunOptions& options) {
         progress.message("sievelab run: bed settled in " + short_number(summary.settle_wall_time_s) + " s" +
                          (bed.stored ? ", kept in the settled-bed cache" : ""));
       write_apertures(dir / "apertures.csv", sim->apertures());
+      sim->track_cycles();  // t = 0: period 0 starts now
     }
     if (!options.vtk_dir.empty())
       vtk = std::make_unique<VtkSeries>(options.vtk_dir, options.vtk_every_s > 0 ? options.vtk_every_s : loaded.scene.output.every_s,

@@ -25,6 +25,7 @@ void RunHistory::update(const SimFrame& frame) {
   }
   current_.name = run_label(frame.status.scene);
   current_.samples = frame.snapshot.curve;
+  current_.cycles = frame.snapshot.cycles;  // the blocking plot's period means
 }
 
 std::vector<RunCurve> RunHistory::curves() const {

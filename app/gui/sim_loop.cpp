@@ -130,6 +130,7 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   status_.warnings = sim_->warnings();
   if (!cache_note.empty()) status_.warnings.push_back(cache_note);
   status_.phase = RunPhase::running;
+  sim_->track_cycles();  // the live plot's period means (core/sim/cycle_blocking.hpp)
   next_sample_ = 1;
   sample();  // t = 0: the curve starts at R = 1
   status_.phase = running_phase();

@@ -47,7 +47,15 @@ void CsvFile::flush() {
 std::string timeseries_line(const Sample& s) {
   Line line;
   line << s.t_s << s.residue << s.blocked_fraction << s.rel_velocity_mps << s.small_bottom_fraction
-       << static_cast<long long>(s.particles_left) << static_cast<long long>(s.blocked_apertures);
+       << static_cast<long long>(s.particles_left) << static_cast<long long>(s.blocked_apertures)
+       << s.small_reached_bottom_fraction << s.small_touched_mesh_fraction;
+  return line.str();
+}
+
+std::string cycles_line(const CycleSample& c) {
+  Line line;
+  line << static_cast<long long>(c.cycle) << c.t_start_s << c.t_end_s << c.frequency_hz << c.blocked_mean
+       << c.blocked_max << c.blocked_persistent << static_cast<long long>(c.plugs_started) << c.dwell_mean_s;
   return line.str();
 }
 
@@ -57,7 +65,8 @@ void append_blocking(CsvFile& file, double t_s, const std::vector<ApertureState>
     Line line;
     line << t_s << static_cast<long long>(a.index.i) << static_cast<long long>(a.index.j)
          << a.centre_x_m << a.centre_y_m << 1LL
-         << static_cast<long long>(a.particle_id) << a.blocked_since_s;
+         << static_cast<long long>(a.particle_id) << a.blocked_since_s << a.dwell_s << a.longest_dwell_s
+         << static_cast<long long>(a.distinct_plugs);
     file.add_line(line.str());
   }
 }

@@ -27,13 +27,21 @@ class CsvFile {
 
 // timeseries.csv: one line per sample.
 inline constexpr const char* kTimeseriesHeader =
-    "t_s,residue,blocked_fraction,rel_velocity_mps,small_bottom_fraction,particles_left,blocked_apertures";
+    "t_s,residue,blocked_fraction,rel_velocity_mps,small_bottom_fraction,particles_left,blocked_apertures,"
+    "small_reached_bottom_fraction,small_touched_mesh_fraction";
 std::string timeseries_line(const Sample& s);
 
 // blocking.csv: the blocked apertures at each sample (unblocked ones are not written; the
-// full list of countable apertures is apertures.csv). since_s: when it became blocked.
-inline constexpr const char* kBlockingHeader = "t_s,i,j,x_m,y_m,blocked,particle_id,since_s";
+// full list of countable apertures is apertures.csv). since_s: when it became blocked; then
+// the plug history (docs/blocking.md): dwell of this plug, longest plug so far, distinct pluggers.
+inline constexpr const char* kBlockingHeader =
+    "t_s,i,j,x_m,y_m,blocked,particle_id,since_s,dwell_s,longest_dwell_s,distinct_plugs";
 void append_blocking(CsvFile& file, double t_s, const std::vector<ApertureState>& apertures);
+
+// cycles.csv: one line per completed vibration period (core/sim/cycle_blocking.hpp).
+inline constexpr const char* kCyclesHeader =
+    "cycle,t_start_s,t_end_s,frequency_hz,blocked_mean,blocked_max,blocked_persistent,plugs_started,dwell_mean_s";
+std::string cycles_line(const CycleSample& c);
 
 // apertures.csv: every countable aperture (wholly inside the column), once.
 inline constexpr const char* kAperturesHeader = "i,j,x_m,y_m";

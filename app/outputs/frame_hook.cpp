@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #if defined(SIEVELAB_HAVE_RENDER)
+#include "core/sim/sample_clock.hpp"
 #include "core/sim/simulation.hpp"
 #include "render/frame_writer.hpp"
 #include "render/plot_presets.hpp"
@@ -24,11 +25,15 @@ void parse_size_flag(const std::string& text, int& width, int& height) {
 #if defined(SIEVELAB_HAVE_RENDER)
 class RenderedFrames : public FrameSink {
  public:
-  explicit RenderedFrames(std::unique_ptr<FrameWriter> writer) : writer_(std::move(writer)) {}
+  RenderedFrames(std::unique_ptr<FrameWriter> writer, std::optional<SampleClock> clock)
+      : writer_(std::move(writer)), clock_(clock) {}
   void after_step(const Simulation& sim) override {
-    if (!writer_->due(sim.time_s())) return;
+    const double t_s = sim.time_s(), phase_rad = sim.vibration_phase_rad();
+    const bool first = writer_->frames_written() == 0;
+    if (clock_ && !first ? !clock_->due(t_s, phase_rad) : !writer_->due(t_s)) return;
     std::string error;
     if (!writer_->write(sim.snapshot(), &error)) throw std::runtime_error("frames: " + error);
+    if (clock_) clock_->sampled_at(t_s, phase_rad);
   }
   void finish() override {
     std::string error;
@@ -37,6 +42,7 @@ class RenderedFrames : public FrameSink {
   int frames_written() const override { return writer_->frames_written(); }
  private:
   std::unique_ptr<FrameWriter> writer_;
+  std::optional<SampleClock> clock_;  // phase-locked frames
 };
 #endif
 
@@ -57,7 +63,7 @@ void check_frame_options(const FrameOptions& options) {
 }
 
 std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
-                                           const std::string& out_dir) {
+                                           const std::string& out_dir, std::optional<double> phase_locked_deg) {
   check_frame_options(options);
   if (!options.requested()) return nullptr;
 #if defined(SIEVELAB_HAVE_RENDER)
@@ -72,17 +78,21 @@ std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double d
   std::string error;
   auto writer = FrameWriter::open(settings, &error);
   if (!writer) throw UsageError("--frames: " + error);
-  return std::make_unique<RenderedFrames>(std::move(writer));
+  std::optional<SampleClock> clock;
+  // the grid test's tolerance: rounding of the summed steps, far below a step
+  if (phase_locked_deg) clock.emplace(settings.every_s, 2e-6 * settings.every_s, true, *phase_locked_deg);
+  return std::make_unique<RenderedFrames>(std::move(writer), clock);
 #else
   (void)default_every_s;
   (void)out_dir;
+  (void)phase_locked_deg;
   return nullptr;  // not reached: check_frame_options refused
 #endif
 }
 
 bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error) {
 #if defined(SIEVELAB_HAVE_RENDER)
-  const std::vector<RunCurve> runs{RunCurve{legend, sim.snapshot().curve, false}};
+  const std::vector<RunCurve> runs{RunCurve{legend, sim.curve(), false, sim.cycles()}};
   const std::filesystem::path d(dir);
   return write_plot_png(residue_time_plot(runs), 900, 560, (d / "residue.png").string(), error) &&
          write_plot_png(blocking_time_plot(runs), 900, 560, (d / "blocking.png").string(), error) &&

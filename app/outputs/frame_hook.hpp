@@ -3,6 +3,7 @@
 // build has it (SIEVELAB_HAVE_RENDER); without it asking for them is a usage error (exit 2).
 #pragma once
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -44,7 +45,10 @@ class FrameSink {
 // curve, when the build has the renderer; returns false (and says why in error) otherwise.
 bool write_run_plots(const Simulation& sim, const std::string& dir, const std::string& legend, std::string* error);
 
+// phase_locked_deg: frames at that vibration phase after each grid time, as the phase-locked
+// samples (core/sim/sample_clock.hpp; output.phase_locked).
 std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, double default_every_s,
-                                           const std::string& out_dir);
+                                           const std::string& out_dir,
+                                           std::optional<double> phase_locked_deg = std::nullopt);
 
 }  // namespace sievelab

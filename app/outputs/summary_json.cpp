@@ -21,7 +21,33 @@ ordered_json sample_json(const Sample& s) {
           {"rel_velocity_mps", s.rel_velocity_mps},
           {"small_bottom_fraction", s.small_bottom_fraction},
           {"particles_left", s.particles_left},
-          {"blocked_apertures", s.blocked_apertures}};
+          {"blocked_apertures", s.blocked_apertures},
+          {"small_reached_bottom_fraction", s.small_reached_bottom_fraction},
+          {"small_touched_mesh_fraction", s.small_touched_mesh_fraction}};
+}
+
+ordered_json blocking_json(const BlockingSummary& b) {
+  return {{"cycles", b.cycles},
+          {"cycle_mean", b.cycle_mean},
+          {"persistent_mean", b.persistent_mean},
+          {"last_window_s", b.window_s},
+          {"cycles_last", b.cycles_last},
+          {"cycle_mean_last", b.cycle_mean_last},
+          {"cycle_max_last", b.cycle_max_last},
+          {"persistent_last", b.persistent_last},
+          {"plugs_started", b.plugs_started},
+          {"plugged_fraction", b.plugged_fraction},
+          {"distinct_plugs_mean", b.distinct_plugs_mean},
+          {"dwell_mean_s", b.dwell_mean_s},
+          {"longest_dwell_s", b.longest_dwell_s}};
+}
+
+ordered_json bed_bottom_json(const BedBottomSummary& b) {
+  return {{"small_bottom_mean", b.small_bottom_mean},
+          {"small_reached_bottom_mean", b.small_reached_bottom_mean},
+          {"small_reached_bottom_final", b.small_reached_bottom_final},
+          {"small_touched_mesh_mean", b.small_touched_mesh_mean},
+          {"small_touched_mesh_final", b.small_touched_mesh_final}};
 }
 
 ordered_json time_step_json(const TimeStepReport& t) {
@@ -78,6 +104,8 @@ std::string summary_json_text(const RunSummary& s) {
   j["state_file"] = s.state_saved ? ordered_json("state.bin") : ordered_json(nullptr);
   j["final_residue"] = s.final_sample ? ordered_json(s.final_sample->residue) : ordered_json(nullptr);
   j["final_sample"] = s.final_sample ? sample_json(*s.final_sample) : ordered_json(nullptr);
+  j["blocking"] = s.blocking ? blocking_json(*s.blocking) : ordered_json(nullptr);
+  j["bed_bottom"] = s.bed_bottom ? bed_bottom_json(*s.bed_bottom) : ordered_json(nullptr);
   j["energy"] = s.energy ? energy_json(*s.energy) : ordered_json(nullptr);
   j["energy_warning"] = s.energy ? ordered_json(energy_balance(*s.energy).warning) : ordered_json(nullptr);
   j["warnings"] = s.warnings;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/bed_bottom.hpp"
+#include "core/sim/cycle_blocking.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/sim/snapshot.hpp"
 
@@ -36,6 +38,8 @@ struct RunSummary {
   std::optional<double> resumed_from_t_s;  // --resume: where this part started
   bool state_saved = false;             // OUT/state.bin holds the state at sim_time_s
   std::optional<Sample> final_sample;
+  std::optional<BlockingSummary> blocking;   // core/sim/cycle_blocking.hpp
+  std::optional<BedBottomSummary> bed_bottom;  // core/sim/bed_bottom.hpp
   std::optional<TimeStepReport> time_step;
   std::optional<EnergyLedger> energy;
   std::vector<std::string> warnings;

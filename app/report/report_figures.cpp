@@ -33,7 +33,7 @@ bool write_band_plot(const std::vector<PointCurve>& curves, BandQuantity quantit
   // The means drawn as `run` draws its curves (render/plot_presets.hpp), then a band behind each.
   std::vector<RunCurve> means;
   for (const PointCurve& c : curves) {
-    RunCurve run{c.point, {}, false};
+    RunCurve run{c.point, {}, false, {}};
     for (const AggregateRow& r : c.rows) {
       Sample s;
       s.t_s = r.t_s;

@@ -97,6 +97,9 @@ std::vector<SceneKey> make_scene_keys() {
       field_key("time.duration_s", K::number, &Scene::time, &TimeSection::duration_s, {0, 1e4}, "s"),
       field_key("output.every_s", K::number, &Scene::output, &OutputSection::every_s, {0, 1e4, true, false}, "s"),
       field_key("output.particles", K::boolean, &Scene::output, &OutputSection::particles),
+      // phase-locked sampling (docs/blocking.md): the samples at one phase of the vibration
+      field_key("output.phase_locked", K::boolean, &Scene::output, &OutputSection::phase_locked),
+      field_key("output.phase_deg", K::number, &Scene::output, &OutputSection::phase_deg, {0, 360, false, true}, "deg"),
       field_key("material.density_kgpm3", K::number, &Scene::material, &MaterialSection::density_kgpm3, {100, 25000}, "kg/m3"),
       field_key("material.youngs_modulus_pa", K::number, &Scene::material, &MaterialSection::youngs_modulus_pa, modulus, "Pa"),
       field_key("material.poisson_ratio", K::number, &Scene::material, &MaterialSection::poisson_ratio, poisson),

@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/io/state_cycles.hpp"
 #include "core/sim/world.hpp"
 #include "core/util/fnv.hpp"
 
@@ -59,6 +60,7 @@ struct Saved {
   std::vector<Sample> curve;
   std::vector<std::string> warnings;
   SpacedArray<double> elastic;
+  SavedCycles cycles;
 };
 
 void put_vibration(ByteWriter& out, const Vibration& v) {
@@ -150,6 +152,7 @@ std::vector<char> payload_of(const World& w, const std::string& scene_text) {
   out.put<std::uint64_t>(s.warnings.size());
   for (const std::string& t : s.warnings) out.put_string(t);
   out.put_vec(w.elastic);  // the energy ledger's elastic term as of the last force pass
+  put_cycle_section(out, s);
   return out.bytes();
 }
 
@@ -194,6 +197,8 @@ Saved parse_payload(ByteReader& in) {
   for (std::uint64_t k = 0; k < warnings && !in.at_end(); ++k) s.warnings.push_back(in.get_string());
   if (s.warnings.size() != warnings) throw StateFileError("state file is damaged: its warnings are cut short");
   in.get_vec_into(s.elastic);
+  s.cycles = get_cycle_section(in);
+  check_cycle_section(s.cycles, s.apertures.size(), s.curve.size());
   if (!in.at_end()) throw StateFileError("state file is damaged: bytes after the last record");
   return s;
 }
@@ -357,6 +362,7 @@ void read_state_file(World& w, const std::filesystem::path& path, const std::str
   s.curve = std::move(saved.curve);
   s.warnings = std::move(saved.warnings);
   w.elastic = std::move(saved.elastic);
+  apply_cycle_section(s, std::move(saved.cycles));
   w.model.scene.vibration.frequency_hz = saved.frequency_hz;
   w.model.scene.vibration.amplitude_m = saved.amplitude_m;
 }

@@ -25,7 +25,7 @@ namespace sievelab {
 
 class World;
 
-inline constexpr std::uint32_t kStateFormatVersion = 1;
+inline constexpr std::uint32_t kStateFormatVersion = 2;  // 2: the plug history and cycle section
 
 // Written to path + ".tmp" and renamed: a reader never sees half a file. scene_text identifies
 // the scene (the CLI gives the resolved scene as TOML); loading compares it line by line.

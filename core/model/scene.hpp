@@ -25,6 +25,8 @@ struct TimeSection {
 struct OutputSection {
   double every_s = 0.01;      // sampling of timeseries.csv (and particles.csv)
   bool particles = false;     // write particles.csv
+  bool phase_locked = false;  // sample at phase_deg after each every_s grid time (core/sim/sample_clock.hpp)
+  double phase_deg = 0;       // vibration phase of the phase-locked samples, [0, 360)
 };
 
 struct MaterialSection {

@@ -1,8 +1,10 @@
 #include "core/sim/diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
+#include "core/sim/bed_bottom.hpp"
 #include "core/sim/world.hpp"
 
 namespace sievelab {
@@ -11,6 +13,7 @@ void init_apertures(World& w) {
   State& s = w.state;
   const MeshGeometry& g = w.model.mesh;
   s.apertures.clear();
+  s.pluggers.clear();
   s.aperture_lookup.clear();
   s.lookup_half = 0;
   if (g.kind == MeshKind::none || g.kind == MeshKind::floor || g.pitch_m <= 0) return;
@@ -20,6 +23,7 @@ void init_apertures(World& w) {
     st.centre_x_m = static_cast<float>(a.i * g.pitch_m);
     st.centre_y_m = static_cast<float>(a.j * g.pitch_m);
     s.apertures.push_back(st);
+    s.pluggers.emplace_back();
     s.lookup_half = std::max({s.lookup_half, std::abs(a.i), std::abs(a.j)});
   }
   const int side = 2 * s.lookup_half + 1;
@@ -29,6 +33,21 @@ void init_apertures(World& w) {
     s.aperture_lookup[(a.j + s.lookup_half) * side + (a.i + s.lookup_half)] = static_cast<int>(k);
   }
 }
+
+namespace {
+
+// A plug begins: another particle (or the first) in aperture k, seen at this observation.
+void start_plug(State& s, std::size_t k, std::uint32_t id) {
+  ApertureState& a = s.apertures[k];
+  a.blocked_since_s = s.t_s;
+  ++s.plug_starts;
+  std::vector<std::uint32_t>& ids = s.pluggers[k];  // sorted: distinct particles so far
+  const auto at = std::lower_bound(ids.begin(), ids.end(), id);
+  if (at == ids.end() || *at != id) ids.insert(at, id);
+  a.distinct_plugs = static_cast<std::uint32_t>(ids.size());
+}
+
+}  // namespace
 
 void update_blocking(World& w) {
   State& s = w.state;
@@ -52,17 +71,25 @@ void update_blocking(World& w) {
     ApertureState& a = s.apertures[k];
     if (blocker[k] < 0) {
       a.blocked = false;
+      a.dwell_s = 0;
       continue;
     }
     const std::uint32_t id = static_cast<std::uint32_t>(blocker[k]);
-    if (!a.blocked || a.particle_id != id) a.blocked_since_s = s.t_s;
+    if (!a.blocked || a.particle_id != id) start_plug(s, k, id);
     a.blocked = true;
     a.particle_id = id;
+    a.dwell_s = s.t_s - a.blocked_since_s;
+    a.longest_dwell_s = std::max(a.longest_dwell_s, a.dwell_s);
   }
 }
 
-Sample take_sample(World& w) {
+void observe_bed(World& w) {
   update_blocking(w);
+  mark_small_reached(w);
+}
+
+Sample take_sample(World& w) {
+  observe_bed(w);
   const State& s = w.state;
   const Particles& p = s.particles;
   const double top = s.vibration.z_m() + w.model.mesh.top_z_m;
@@ -89,6 +116,9 @@ Sample take_sample(World& w) {
   }
   out.rel_velocity_mps = (n_small > 0 && n_large > 0) ? vz_large / n_large - vz_small / n_small : 0.0;
   out.small_bottom_fraction = n_small > 0 ? static_cast<double>(n_bottom) / n_small : 0.0;
+  const SmallReached reached = small_reached_fractions(w);
+  out.small_reached_bottom_fraction = reached.bottom;
+  out.small_touched_mesh_fraction = reached.mesh;
   out.particles_left = static_cast<int>(p.size());
   return out;
 }

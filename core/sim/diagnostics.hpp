@@ -14,7 +14,13 @@ class World;
 inline constexpr double kBlockingDepthFraction = 0.05;
 
 void init_apertures(World& w);     // the countable apertures and their lookup table
-void update_blocking(World& w);    // the map at the present time
-Sample take_sample(World& w);      // updates the blocking map, returns the diagnostics now
+// The map at the present time, with each aperture's plug history (a plug: one particle blocking
+// it at consecutive observations; its dwell runs from the first of them to now).
+void update_blocking(World& w);
+// One observation of the bed: the blocking map and the small particles' bottom flags
+// (core/sim/bed_bottom.hpp). Made at each sample and, while cycle blocking is tracked, at
+// each of the kCycleSubsamples phases per period (core/sim/cycle_blocking.hpp).
+void observe_bed(World& w);
+Sample take_sample(World& w);      // observes the bed, returns the diagnostics now
 
 }  // namespace sievelab

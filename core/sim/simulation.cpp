@@ -89,7 +89,21 @@ void Simulation::restart_vibration(double frequency_hz, double amplitude_m) {
 void Simulation::step() {
   if (!world_->state.settled) settle();
   step_world(*world_);
+  if (world_->state.cycle_blocking.enabled) advance_cycle_blocking(*world_);
 }
+
+void Simulation::track_cycles() {
+  if (!world_->state.settled) settle();
+  start_cycle_blocking(*world_);
+}
+bool Simulation::tracking_cycles() const { return world_->state.cycle_blocking.enabled; }
+const std::vector<CycleSample>& Simulation::cycles() const { return world_->state.cycle_blocking.completed; }
+BlockingSummary Simulation::blocking_summary(double window_s) const {
+  const State& s = world_->state;
+  return summarise_blocking(s.cycle_blocking.completed, s.apertures, s.plug_starts, window_s);
+}
+const std::vector<Sample>& Simulation::curve() const { return world_->state.curve; }
+double Simulation::vibration_phase_rad() const { return std::fmod(world_->state.vibration.phase_rad, 2 * M_PI); }
 
 void Simulation::run_until(double t_s) {
   const double dt = world_->model.dt_s;
@@ -142,6 +156,7 @@ Snapshot Simulation::snapshot() const {
   s.column_height_m = w.model.scene.column.height_m;
   s.apertures = w.state.apertures;
   s.curve = w.state.curve;
+  s.cycles = w.state.cycle_blocking.completed;
   if (!s.curve.empty()) s.latest = s.curve.back();
   return s;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/model/scene.hpp"
+#include "core/sim/cycle_blocking.hpp"
 #include "core/sim/snapshot.hpp"
 
 namespace sievelab {
@@ -109,6 +110,18 @@ class Simulation {
   // and appends the sample to the curve that snapshots carry.
   Sample sample();
   const std::vector<ApertureState>& apertures() const;  // blocking map now
+
+  // Cycle-resolved blocking (core/sim/cycle_blocking.hpp): from now on each step checks the
+  // vibration phase and observes the blocking map kCycleSubsamples times per period; cycles()
+  // are the completed periods. Off until asked for (it costs a scan of the particles per
+  // observation); settles first when needed; a state file carries it on.
+  void track_cycles();
+  bool tracking_cycles() const;
+  const std::vector<CycleSample>& cycles() const;
+  double vibration_phase_rad() const;  // phi mod 2 pi, [0, 2 pi)
+  // summary.json's "blocking": the periods, the last window_s of them, and the plug history
+  BlockingSummary blocking_summary(double window_s) const;
+  const std::vector<Sample>& curve() const;  // the samples so far
   EnergyLedger energy() const;
   Snapshot snapshot() const;                        // a copy for viewers
   std::uint64_t state_hash() const;                 // FNV-1a over the full state's bits

@@ -15,6 +15,10 @@ struct Sample {
   double blocked_fraction = 0;       // blocked / countable apertures
   double rel_velocity_mps = 0;       // mean vz of large minus small particles on the mesh
   double small_bottom_fraction = 0;  // small on the mesh within one large diameter of its top
+  // Table 2 candidates (docs/blocking.md), cumulative since t = 0 over the small particles at t = 0,
+  // sieved ones counted: reached the bottom zone above / touched the mesh, at any observation
+  double small_reached_bottom_fraction = 0;
+  double small_touched_mesh_fraction = 0;
   int particles_left = 0;
   int blocked_apertures = 0;
 };
@@ -42,6 +46,8 @@ struct CycleSample {
   double blocked_mean = 0;          // time mean of B over the period
   double blocked_max = 0;           // largest B in the period
   double blocked_persistent = 0;    // apertures blocked through the whole period / countable
+  int plugs_started = 0;            // plugs (one particle in one aperture) begun within the period
+  double dwell_mean_s = 0;          // mean dwell of the plugs in place at the period's end (0: none)
 };
 
 enum class SizeClass : std::uint8_t { small = 0, large = 1 };

@@ -14,6 +14,7 @@
 #include "core/mesh/mesh.hpp"
 #include "core/model/scene.hpp"
 #include "core/neighbor/verlet_list.hpp"
+#include "core/sim/cycle_blocking.hpp"
 #include "core/sim/pair_kernel.hpp"
 #include "core/sim/particles.hpp"
 #include "core/sim/simulation.hpp"
@@ -75,6 +76,10 @@ struct State {
   std::vector<ApertureState> apertures;
   std::vector<int> aperture_lookup;  // dense (i, j) -> index into apertures, -1 when not countable
   int lookup_half = 0;               // lookup grid is (2 half + 1)^2 around (0, 0)
+  std::vector<std::vector<std::uint32_t>> pluggers;  // per aperture: ids that plugged it, sorted
+  std::uint64_t plug_starts = 0;     // plugs begun so far, all apertures
+  std::vector<std::uint8_t> small_reached;  // by id: kReachedBottom | kTouchedMesh (bed_bottom.hpp)
+  CycleBlocking cycle_blocking;      // per-period blocking (cycle_blocking.hpp)
   std::vector<Sample> curve;
   std::vector<std::string> warnings;
 };
