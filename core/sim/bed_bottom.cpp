@@ -9,7 +9,8 @@ namespace sievelab {
 namespace {
 
 bool touches_mesh(const Particles& p, std::size_t i) {
-  for (std::size_t k = 0; k < p.wall_live[i]; ++k)
+  const std::size_t live = std::min<std::size_t>(p.wall_live[i], kWallSlots);
+  for (std::size_t k = 0; k < live; ++k)
     if (p.wall[i * kWallSlots + k].key & kKeyMeshBit) return true;
   return false;
 }

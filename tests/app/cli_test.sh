@@ -56,9 +56,11 @@ presets)
   ;;
 run_outputs)
   expect 0 "$bin" run "$scenes/drop.toml" --out o --threads 1
-  for f in timeseries.csv blocking.csv apertures.csv particles.csv summary.json; do
+  for f in timeseries.csv blocking.csv cycles.csv apertures.csv particles.csv summary.json; do
     [ -s "o/$f" ] || fail "o/$f missing or empty"
   done
+  mentions o/cycles.csv "cycle,t_start_s,t_end_s,frequency_hz,blocked_mean,blocked_max,blocked_persistent"
+  mentions o/summary.json '"persistent_mean"'; mentions o/summary.json '"small_touched_mesh_final"'
   mentions o/timeseries.csv "t_s,residue,blocked_fraction,rel_velocity_mps,small_bottom_fraction"
   # samples at 0, 0.005, ..., 0.02: a header and 5 lines
   [ "$(lines o/timeseries.csv)" -eq 6 ] || fail "timeseries.csv has $(lines o/timeseries.csv) lines, wanted 6"
@@ -145,7 +147,7 @@ resume)
   mentions part/summary.json '"partial": false'
   mentions part/summary.json '"resumed_from_t_s": 0.'
   [ "$(hash part/summary.json)" = "$(hash whole/summary.json)" ] || fail "state hash $(hash part/summary.json), uninterrupted $(hash whole/summary.json)"
-  for f in timeseries.csv blocking.csv particles.csv apertures.csv vtk/sievelab.pvd; do
+  for f in timeseries.csv blocking.csv cycles.csv particles.csv apertures.csv vtk/sievelab.pvd; do
     cmp -s "whole/$f" "part/$f" || fail "resumed $f differs from the uninterrupted run's"
   done
   diff -r whole/vtk part/vtk >/dev/null || fail "resumed VTK dumps differ from the uninterrupted run's"

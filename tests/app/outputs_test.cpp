@@ -43,8 +43,10 @@ TEST(Timeseries, LineIsShortestRoundTrip) {
   s.small_bottom_fraction = 0.5;
   s.particles_left = 800;
   s.blocked_apertures = 12;
+  s.small_reached_bottom_fraction = 0.75;
+  s.small_touched_mesh_fraction = 0.625;
   const std::string line = timeseries_line(s);
-  EXPECT_EQ(line, "0.01,0.3333333333333333,0.25,-0.0125,0.5,800,12");
+  EXPECT_EQ(line, "0.01,0.3333333333333333,0.25,-0.0125,0.5,800,12,0.75,0.625");
   EXPECT_EQ(std::stod(line.substr(5, 18)), 1.0 / 3.0);
 }
 
@@ -66,13 +68,18 @@ TEST(Blocking, OnlyBlockedAperturesAreWritten) {
   apertures[1].blocked = true;
   apertures[1].particle_id = 17;
   apertures[1].blocked_since_s = 0.25;
+  apertures[1].dwell_s = 0.25;
+  apertures[1].longest_dwell_s = 0.375;
+  apertures[1].distinct_plugs = 3;
   apertures[2].index = {2, 0};
   const fs::path path = temp_file("blocking.csv");
   {
     CsvFile file(path, kBlockingHeader);
     append_blocking(file, 0.5, apertures);
   }
-  EXPECT_EQ(read_all(path), std::string(kBlockingHeader) + "\n0.5,1,-2,0.010625,-0.02125,1,17,0.25\n");
+  // the contract's eight columns first, then the plug history
+  EXPECT_EQ(std::string(kBlockingHeader).rfind("t_s,i,j,x_m,y_m,blocked,particle_id,since_s,", 0), 0u);
+  EXPECT_EQ(read_all(path), std::string(kBlockingHeader) + "\n0.5,1,-2,0.010625,-0.02125,1,17,0.25,0.25,0.375,3\n");
   write_apertures(temp_file("apertures.csv"), apertures);
   EXPECT_EQ(read_all(temp_file("apertures.csv")), "i,j,x_m,y_m\n0,0,0,0\n1,-2,0.010625,-0.02125\n2,0,0,0\n");
 }
