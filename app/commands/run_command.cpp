@@ -31,8 +31,11 @@ namespace sievelab {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// summary.json's "last" blocking statistics: the periods ending in the run's last half second.
+constexpr double kBlockingSummaryWindowS = 0.5;
+
 const std::vector<std::string>& run_output_files() {
-  static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "apertures.csv", "particles.csv",
+  static const std::vector<std::string> files{"timeseries.csv", "blocking.csv", "cycles.csv", "apertures.csv", "particles.csv",
                                               "summary.json", "residue.png", "blocking.png", "rel_velocity.png",
                                               kStateFileName};
   return files;
@@ -204,7 +207,9 @@ std::optional<int> restore_run(Run& run) {
 std::optional<int> open_pictures(Run& run, ProgressReporter& progress) {
   const Scene& scene = run.loaded.scene;
   try {
-    run.frames = make_frame_sink(run.options.frames, scene, run.options.out_dir);
+    const OutputSection& o = scene.output;
+    run.frames = make_frame_sink(run.options.frames, scene, run.options.out_dir,
+                                 o.phase_locked ? std::optional<double>(o.phase_deg) : std::nullopt);
   } catch (const UsageError& e) {  // e.g. no GL context could be made
     std::fprintf(stderr, "sievelab run: %s\n", e.what());
     return kExitBadInput;
@@ -253,6 +258,7 @@ bool settle_bed(Run& run, ProgressReporter& progress) {
                      (bed.stored ? ", kept in the settled-bed cache" : ""));
   record_outputs(run.dir, {"apertures.csv"});
   write_apertures(run.dir / "apertures.csv", run.sim->apertures());
+  run.sim->track_cycles();  // t = 0: period 0 starts now
   return true;
 }
 
@@ -272,6 +278,8 @@ bool vibrate_and_save(Run& run, RunOutputs& csv, ProgressReporter& progress) {
   RunSummary& summary = run.summary;
   summary.state_hash = format_hex64(sim.state_hash());
   summary.samples = sim.snapshot().curve.size();
+  summary.blocking = sim.blocking_summary(kBlockingSummaryWindowS);
+  summary.bed_bottom = summarise_bed_bottom(sim.curve());
   if (run.frames) {
     run.frames->finish();
     summary.frames_written = run.frames->frames_written();
@@ -284,10 +292,11 @@ bool vibrate_and_save(Run& run, RunOutputs& csv, ProgressReporter& progress) {
                 static_cast<unsigned long long>(scene.particles.seed));
   summary.sim_time_s = sim.time_s();
   const std::vector<Sample> curve = sim.snapshot().curve;
+  const std::vector<CycleSample> cycles = sim.cycles();
   run.sim.reset();  // the bed's memory goes before the plots load the GL stack (frame_hook.hpp)
   std::string plot_error;
   record_outputs(run.dir, {"residue.png", "blocking.png", "rel_velocity.png"});
-  if (!write_run_plots(curve, scene.time.duration_s, run.dir.string(), legend, &plot_error) && !plot_error.empty())
+  if (!write_run_plots(curve, cycles, scene.time.duration_s, run.dir.string(), legend, &plot_error) && !plot_error.empty())
     progress.message("sievelab run: no plots: " + plot_error);
   return complete;
 }
@@ -337,7 +346,7 @@ int run_command(const RunOptions& options) {
   ProgressReporter progress(choose_progress_mode(stdout, options.quiet), stdout, run.loaded.scene.time.duration_s);
   if (const auto status = open_pictures(run, progress)) return *status;
   try {
-    RunOutputs csv(run.dir, run.loaded.scene.output.particles, options.resume);
+    RunOutputs csv(run.dir, run.loaded.scene.output.particles, options.resume, *run.sim);
     if (!options.resume && !settle_bed(run, progress)) return run.finish(kExitInterrupted);
     if (!vibrate_and_save(run, csv, progress)) {
       run.summary.partial = true;

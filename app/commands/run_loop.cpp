@@ -5,6 +5,7 @@
 #include "app/commands/interrupt_guard.hpp"
 #include "app/outputs/number_format.hpp"
 #include "app/outputs/output_folder.hpp"
+#include "core/sim/sample_clock.hpp"
 
 namespace sievelab {
 
@@ -16,12 +17,21 @@ fs::path RunOutputs::recorded(const fs::path& dir, const std::string& name) {
   return dir / name;
 }
 
-RunOutputs::RunOutputs(const fs::path& dir, bool particles, bool append)
+RunOutputs::RunOutputs(const fs::path& dir, bool particles, bool append, const Simulation& sim)
     : timeseries_(recorded(dir, "timeseries.csv"), kTimeseriesHeader, append),
-      blocking_(recorded(dir, "blocking.csv"), kBlockingHeader, append) {
+      blocking_(recorded(dir, "blocking.csv"), kBlockingHeader, append),
+      cycles_(recorded(dir, "cycles.csv"), kCyclesHeader) {
+  record_cycles(sim);
   if (!particles) return;
   const bool continued = append && fs::exists(dir / "particles.csv");
   particles_.emplace(recorded(dir, "particles.csv"), kParticlesHeader, continued);
+}
+
+void RunOutputs::record_cycles(const Simulation& sim) {
+  const std::vector<CycleSample>& cycles = sim.cycles();
+  if (cycles.size() == cycles_written_) return;
+  for (; cycles_written_ < cycles.size(); ++cycles_written_) cycles_.add_line(cycles_line(cycles[cycles_written_]));
+  cycles_.flush();
 }
 
 Sample RunOutputs::record(Simulation& sim) {
@@ -62,8 +72,11 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
   };
   if (!resumed) record();  // t = 0
   pictures();
-  // the next sample after now (for a resumed run, the loop's own rule from its last sample)
-  std::uint64_t next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+  // the sampling clock: the time grid, or phase-locked after it (core/sim/sample_clock.hpp); a
+  // resumed run's clock goes on from its last sample
+  SampleClock clock(every_s, dt_s, scene.output.phase_locked, scene.output.phase_deg);
+  const std::vector<Sample>& curve = sim.curve();
+  clock.sampled_at(curve.empty() ? sim.time_s() : curve.back().t_s, sim.vibration_phase_rad());
   bool recorded_last = true;
   try {
     while (sim.time_s() < end_s) {
@@ -73,10 +86,11 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
       }
       sim.step();
       recorded_last = false;
-      if (sim.time_s() >= next_sample * every_s - 0.5 * dt_s) {
+      out.csv.record_cycles(sim);
+      if (clock.due(sim.time_s(), sim.vibration_phase_rad())) {
         record();
         recorded_last = true;
-        next_sample = static_cast<std::uint64_t>((sim.time_s() + 0.5 * dt_s) / every_s) + 1;
+        clock.sampled_at(sim.time_s(), sim.vibration_phase_rad());
       }
       pictures();
       if (out.checkpoints && out.checkpoints->due(sim.time_s())) out.save_state();

@@ -21,14 +21,19 @@ namespace sievelab {
 class RunOutputs {
  public:
   // append: continue the files of a resumed run (cut back to its state's time by the caller)
-  RunOutputs(const std::filesystem::path& dir, bool particles, bool append);
+  // cycles.csv is written anew from the periods the simulation holds (a resumed run's state
+  // carries them), then a line per period as each completes.
+  RunOutputs(const std::filesystem::path& dir, bool particles, bool append, const Simulation& sim);
   Sample record(Simulation& sim);  // sample() updates the blocking map first
+  void record_cycles(const Simulation& sim);
 
  private:
   // dir / name, entered in the folder's record of what runs wrote (app/outputs/output_folder.hpp)
   static std::filesystem::path recorded(const std::filesystem::path& dir, const std::string& name);
   CsvFile timeseries_;
   CsvFile blocking_;
+  CsvFile cycles_;
+  std::size_t cycles_written_ = 0;
   std::optional<CsvFile> particles_;
 };
 

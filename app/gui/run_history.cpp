@@ -50,6 +50,7 @@ void RunHistory::update(const SimFrame& frame) {
   }
   current_.name = run_label(scene_);
   current_.samples = frame.snapshot.curve;
+  current_.cycles = frame.snapshot.cycles;  // the blocking plot's period means
 }
 
 std::vector<RunCurve> RunHistory::curves() const {

@@ -6,6 +6,7 @@
 #include "core/model/scene.hpp"
 
 #if defined(SIEVELAB_HAVE_RENDER)
+#include "core/sim/sample_clock.hpp"
 #include "core/sim/simulation.hpp"
 #include "render/frame_writer.hpp"
 #include "render/plot_presets.hpp"
@@ -26,11 +27,15 @@ void parse_size_flag(const std::string& text, int& width, int& height) {
 #if defined(SIEVELAB_HAVE_RENDER)
 class RenderedFrames : public FrameSink {
  public:
-  explicit RenderedFrames(std::unique_ptr<FrameWriter> writer) : writer_(std::move(writer)) {}
+  RenderedFrames(std::unique_ptr<FrameWriter> writer, std::optional<SampleClock> clock)
+      : writer_(std::move(writer)), clock_(clock) {}
   void after_step(const Simulation& sim) override {
-    if (!writer_->due(sim.time_s())) return;
+    const double t_s = sim.time_s(), phase_rad = sim.vibration_phase_rad();
+    const bool first = writer_->frames_written() == 0;
+    if (clock_ && !first ? !clock_->due(t_s, phase_rad) : !writer_->due(t_s)) return;
     std::string error;
     if (!writer_->write(sim.snapshot(), &error)) throw std::runtime_error("frames: " + error);
+    if (clock_) clock_->sampled_at(t_s, phase_rad);
   }
   void finish() override {
     std::string error;
@@ -39,6 +44,7 @@ class RenderedFrames : public FrameSink {
   int frames_written() const override { return writer_->frames_written(); }
  private:
   std::unique_ptr<FrameWriter> writer_;
+  std::optional<SampleClock> clock_;  // phase-locked frames
 };
 #endif
 
@@ -65,7 +71,8 @@ void check_frame_options(const FrameOptions& options) {
 #endif
 }
 
-std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir) {
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir,
+                                           std::optional<double> phase_locked_deg) {
   check_frame_options(options);
   if (!options.requested()) return nullptr;
 #if defined(SIEVELAB_HAVE_RENDER)
@@ -84,18 +91,22 @@ std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Sc
   std::string error;
   auto writer = FrameWriter::open(settings, &error);
   if (!writer) throw UsageError("--frames: " + error);
-  return std::make_unique<RenderedFrames>(std::move(writer));
+  std::optional<SampleClock> clock;
+  // the grid test's tolerance: rounding of the summed steps, far below a step
+  if (phase_locked_deg) clock.emplace(settings.every_s, 2e-6 * settings.every_s, true, *phase_locked_deg);
+  return std::make_unique<RenderedFrames>(std::move(writer), clock);
 #else
   (void)scene;
   (void)out_dir;
+  (void)phase_locked_deg;
   return nullptr;  // not reached: check_frame_options refused
 #endif
 }
 
-bool write_run_plots(const std::vector<Sample>& curve, double end_s, const std::string& dir, const std::string& legend,
+bool write_run_plots(const std::vector<Sample>& curve, const std::vector<CycleSample>& cycles, double end_s, const std::string& dir, const std::string& legend,
                      std::string* error) {
 #if defined(SIEVELAB_HAVE_RENDER)
-  const std::vector<RunCurve> runs{RunCurve{legend, curve, false}};
+  const std::vector<RunCurve> runs{RunCurve{legend, curve, false, cycles}};
   const std::filesystem::path d(dir);
   std::vector<PlotFile> files{{residue_time_plot(runs), (d / "residue.png").string()},
                               {blocking_time_plot(runs), (d / "blocking.png").string()},
@@ -104,6 +115,7 @@ bool write_run_plots(const std::vector<Sample>& curve, double end_s, const std::
   return write_plot_pngs(files, 900, 560, error);
 #else
   (void)curve;
+  (void)cycles;
   (void)end_s;
   (void)dir;
   (void)legend;

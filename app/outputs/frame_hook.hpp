@@ -3,6 +3,7 @@
 // build has it (SIEVELAB_HAVE_RENDER); without it asking for them is a usage error (exit 2).
 #pragma once
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@ namespace sievelab {
 
 class Simulation;
 struct Sample;
+struct CycleSample;
 struct Scene;
 
 struct FrameOptions {
@@ -47,18 +49,21 @@ class FrameSink {
   virtual int frames_written() const = 0;
 };
 
-// The run's plots (residue.png, blocking.png, rel_velocity.png in dir) of its curve, the time
+// The run's plots (residue.png, blocking.png, rel_velocity.png in dir) of its curve and its
+// vibration periods (blocking.png draws their mean bold), the time
 // axis ending at end_s (the run's time.duration_s), when the build has the renderer; returns
 // false (and says why in error) otherwise. Call it with the simulation released: the GL stack
 // it loads (about 110 MB resident under llvmpipe) then never adds to a large bed's memory.
-bool write_run_plots(const std::vector<Sample>& curve, double end_s, const std::string& dir, const std::string& legend,
+bool write_run_plots(const std::vector<Sample>& curve, const std::vector<CycleSample>& cycles, double end_s, const std::string& dir, const std::string& legend,
                      std::string* error);
 
 // nullptr when no picture output was asked for. Throws UsageError for bad flags, for a
 // renderer that cannot start, or when this build has no renderer.
 
 // Frames every options.frame_every_s, else every scene.output.every_s; the stamp gives the
-// scene's F, A and mesh.
-std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir);
+// scene's F, A and mesh. phase_locked_deg: frames at that vibration phase after each grid
+// time, as the phase-locked samples (core/sim/sample_clock.hpp; output.phase_locked).
+std::unique_ptr<FrameSink> make_frame_sink(const FrameOptions& options, const Scene& scene, const std::string& out_dir,
+                                           std::optional<double> phase_locked_deg = std::nullopt);
 
 }  // namespace sievelab

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/io/state_cycles.hpp"
 #include "core/sim/world.hpp"
 #include "core/util/fnv.hpp"
 
@@ -55,6 +56,7 @@ struct Saved {
   std::vector<Sample> curve;
   std::vector<std::string> warnings;
   SpacedArray<double> elastic;
+  SavedCycles cycles;
 };
 
 void put_vibration(ByteWriter& out, const Vibration& v) {
@@ -146,6 +148,7 @@ std::vector<char> payload_of(const World& w, const std::string& scene_text) {
   out.put<std::uint64_t>(s.warnings.size());
   for (const std::string& t : s.warnings) out.put_string(t);
   out.put_vec(w.elastic);  // the energy ledger's elastic term as of the last force pass
+  put_cycle_section(out, s);
   return out.bytes();
 }
 
@@ -190,6 +193,8 @@ Saved parse_payload(ByteReader& in) {
   for (std::uint64_t k = 0; k < warnings && !in.at_end(); ++k) s.warnings.push_back(in.get_string());
   if (s.warnings.size() != warnings) throw StateFileError("state file is damaged: its warnings are cut short");
   in.get_vec_into(s.elastic);
+  s.cycles = get_cycle_section(in);
+  check_cycle_section(s.cycles, s.apertures.size(), s.curve.size());
   if (!in.at_end()) throw StateFileError("state file is damaged: bytes after the last record");
   return s;
 }
@@ -331,6 +336,7 @@ void read_state_bytes(World& w, std::string_view bytes, const std::string& scene
   s.curve = std::move(saved.curve);
   s.warnings = std::move(saved.warnings);
   w.elastic = std::move(saved.elastic);
+  apply_cycle_section(s, std::move(saved.cycles));
   w.model.scene.vibration.frequency_hz = saved.frequency_hz;
   w.model.scene.vibration.amplitude_m = saved.amplitude_m;
 }
