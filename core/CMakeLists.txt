@@ -3,6 +3,7 @@ add_library(sievelab_core STATIC
   contact/contact_law.cpp
   contact/restitution.cpp
   contact/time_step.cpp
+  io/state_cycles.cpp
   io/state_file.cpp
   mesh/bead_mesh.cpp
   mesh/mesh.cpp
@@ -11,6 +12,8 @@ add_library(sievelab_core STATIC
   model/scene.cpp
   neighbor/verlet_list.cpp
   sim/bed.cpp
+  sim/bed_bottom.cpp
+  sim/cycle_blocking.cpp
   sim/diagnostics.cpp
   sim/energy.cpp
   sim/memory_estimate.cpp

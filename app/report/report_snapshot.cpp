@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/commands/run_resume.hpp"
+#include "app/outputs/state_io.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -58,7 +59,7 @@ bool snapshot_from_state(const Scene& scene, const std::filesystem::path& run_di
     identity.output.particles = particles;
     try {
       Simulation sim(quiet, SimulationOptions{1, true});
-      sim.load_state(state, scene_identity(identity));
+      load_state_file(sim, state, scene_identity(identity));
       sim.sample();
       out = sim.snapshot();
       return true;

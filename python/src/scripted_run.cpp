@@ -4,6 +4,7 @@
 
 #include "app/commands/run_resume.hpp"
 #include "app/outputs/number_format.hpp"
+#include "app/outputs/state_io.hpp"
 #include "app/scene/scene_keys.hpp"
 
 namespace sievelab {
@@ -86,10 +87,10 @@ void ScriptedRun::set_vibration(double frequency_hz, double amplitude_m) {
   sim_.set_vibration(frequency_hz, amplitude_m);
 }
 
-void ScriptedRun::save_state(const std::filesystem::path& path) const { sim_.save_state(path, identity_); }
+void ScriptedRun::save_state(const std::filesystem::path& path) const { save_state_file(sim_, path, identity_); }
 
 void ScriptedRun::load_state(const std::filesystem::path& path) {
-  sim_.load_state(path, identity_);
+  load_state_file(sim_, path, identity_);
   started_ = !sim_.snapshot().curve.empty();
   if (started_) schedule_next_sample();
 }

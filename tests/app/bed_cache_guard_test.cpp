@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/cache/bed_cache.hpp"
+#include "app/outputs/state_io.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/sim/world.hpp"
 #include "temp_dir.hpp"
@@ -39,9 +40,9 @@ template <class Edit>
 void edit_entry(const fs::path& entry, const Scene& scene, Edit edit) {
   Simulation sim(scene, SimulationOptions{1, false});
   const std::string key = BedCache::key_of(sim, scene);
-  sim.load_state(entry, key);
+  load_state_file(sim, entry, key);
   edit(sim.world().state.particles);
-  sim.save_state(entry, key);
+  save_state_file(sim, entry, key);
 }
 
 void expect_discarded_and_settled_anew(const char* what, void (*edit)(Particles&)) {

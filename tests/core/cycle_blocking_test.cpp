@@ -141,19 +141,16 @@ TEST(CycleBlocking, ResumedRunGivesTheSamePeriodsAndPlugHistory) {
   s.particles.large_count = 120;
   s.particles.seed = 7;
   const std::string text = "cycles test scene\n";
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("sievelab_cycles_" + std::to_string(::getpid()) + ".bin");
   Simulation run(s, SimulationOptions{1, false});
   run.settle();
   run.track_cycles();
   run.run_until(0.12);
   run.sample();
-  run.save_state(path, text);
+  const std::string saved = run.save_state_bytes(text);
   run.run_until(0.25);
   run.sample();
   Simulation resumed(s, SimulationOptions{1, false});
-  resumed.load_state(path, text);
-  std::filesystem::remove(path);
+  resumed.load_state_bytes(saved, text);
   EXPECT_TRUE(resumed.tracking_cycles());
   resumed.run_until(0.25);
   resumed.sample();
