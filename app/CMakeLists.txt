@@ -49,6 +49,12 @@ add_library(sievelab_app_lib STATIC
   report/report_figures.cpp
   report/report_html.cpp
   report/report_command.cpp
+  # reproduce: the paper's findings, judged over seeds
+  reproduce/verdict.cpp
+  reproduce/run_measures.cpp
+  reproduce/findings.cpp
+  reproduce/findings_eval.cpp
+  reproduce/reproduce_command.cpp
   # export: the LIGGGHTS deck and STL meshes
   export/stl_mesh.cpp
   export/liggghts_deck.cpp)

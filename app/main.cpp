@@ -7,6 +7,7 @@
 #include "app/export/liggghts_deck.hpp"
 #include "app/commands/info_commands.hpp"
 #include "app/report/report_command.hpp"
+#include "app/reproduce/reproduce_command.hpp"
 #include "app/commands/run_command.hpp"
 #include "app/sweep/sweep_command.hpp"
 
@@ -129,6 +130,23 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--force", report.force, "run the presets again");
   report_cmd->add_flag("-q,--quiet", report.quiet, "no progress output");
 
+  ReproduceOptions reproduce;  // app/reproduce/reproduce_command.hpp
+  CLI::App* reproduce_cmd = app.add_subcommand("reproduce", "run the presets behind the paper's findings over --seeds "
+                                                            "and judge each finding: DIR/findings.md, .html, .json");
+  reproduce_cmd->add_option("finding", reproduce.findings, "findings to test (default: all; --list shows them)");
+  reproduce_cmd->add_option("--seeds", reproduce.seeds, "seeds per preset: particles.seed, +1, ...")->default_val(5);
+  reproduce_cmd->add_option("-j,--jobs", reproduce.parallel, "runs at once (each on one thread)")->default_val(1);
+  reproduce_cmd->add_option("--out", reproduce.out_dir, "the folder of the runs and the findings tables");
+  reproduce_cmd->add_option("--set", reproduce.sets, "override a scene key of every run: the choice under test "
+                                                     "(repeatable)")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  reproduce_cmd->add_flag("--list", reproduce.list, "list the findings and the presets behind each; run nothing");
+  reproduce_cmd->add_flag("--force", reproduce.force, "run every preset again");
+  reproduce_cmd->add_flag("-q,--quiet", reproduce.quiet, "no progress output");
+
   CLI::App* presets_cmd = app.add_subcommand("presets", "list the preset scenes");
   CLI::App* keys_cmd = app.add_subcommand("keys", "list every scene key with its allowed range and default");
 
@@ -162,6 +180,7 @@ int main(int argc, char** argv) {
   if (converge_cmd->parsed()) return converge_command(converge);
   if (sweep_cmd->parsed()) return sweep_command(sweep);
   if (report_cmd->parsed()) return report_command(report);
+  if (reproduce_cmd->parsed()) return reproduce_command(reproduce);
   if (presets_cmd->parsed()) return presets_command();
   if (keys_cmd->parsed()) return keys_command();
   if (liggghts_cmd->parsed()) return export_liggghts_command(export_scene, export_sets, export_out, export_chord_m);

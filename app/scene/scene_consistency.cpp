@@ -33,6 +33,15 @@ std::optional<SceneProblem> check_generated_bed(const Scene& s) {
 
   // The column above the mesh must hold the bed at random loose packing.
   const double column_m3 = std::numbers::pi * column_d * column_d / 4.0 * s.column.height_m;
+  if (p.bed_volume_m3 > 0) {  // the counts follow the volume (core/sim/bed.hpp bed_counts)
+    if (p.bed_volume_m3 / kLoosePackingFraction <= column_m3) return std::nullopt;
+    return SceneProblem{"particles.bed_volume_m3",
+                        format_number(p.bed_volume_m3) + " m3 of spheres need " +
+                            format_number(p.bed_volume_m3 / kLoosePackingFraction) +
+                            " m3 at random loose packing but the column holds " + format_number(column_m3) + " m3",
+                        "at most " + format_number(column_m3 * kLoosePackingFraction) + " m3, or a larger column",
+                        {"column.height_m", "column.diameter_m"}};
+  }
   const double small_m3 = p.small_count * sphere_volume_m3(p.small_diameter_m);
   const double large_m3 = p.large_count * sphere_volume_m3(p.large_diameter_m);
   const double needed_m3 = (small_m3 + large_m3) / kLoosePackingFraction;

@@ -40,6 +40,7 @@ KeyValue to_value(int v) { return static_cast<std::int64_t>(v); }
 KeyValue to_value(std::uint64_t v) { return static_cast<std::int64_t>(v); }
 KeyValue to_value(MeshKind v) { return std::string(to_string(v)); }
 KeyValue to_value(Arrangement v) { return std::string(to_string(v)); }
+KeyValue to_value(BeadAperture v) { return std::string(to_string(v)); }
 
 void from_value(const KeyValue& v, double& out) { out = std::get<double>(v); }
 void from_value(const KeyValue& v, bool& out) { out = std::get<bool>(v); }
@@ -47,6 +48,7 @@ void from_value(const KeyValue& v, int& out) { out = static_cast<int>(std::get<s
 void from_value(const KeyValue& v, std::uint64_t& out) { out = static_cast<std::uint64_t>(std::get<std::int64_t>(v)); }
 void from_value(const KeyValue& v, MeshKind& out) { parse_mesh_kind(std::get<std::string>(v), out); }
 void from_value(const KeyValue& v, Arrangement& out) { parse_arrangement(std::get<std::string>(v), out); }
+void from_value(const KeyValue& v, BeadAperture& out) { parse_bead_aperture(std::get<std::string>(v), out); }
 
 // A key bound to scene.*section.*field.
 template <class Section, class Field>
@@ -92,6 +94,7 @@ std::vector<SceneKey> make_scene_keys() {
   const Range count{0, 1e7};
   const std::vector<std::string> kinds{"woven", "plate", "bead", "floor", "none"};
   const std::vector<std::string> arrangements{"random", "small_top", "small_bottom"};
+  const std::vector<std::string> bead_apertures{"between_chains", "passing"};
   return {
       dt_key(),
       field_key("time.duration_s", K::number, &Scene::time, &TimeSection::duration_s, {0, 1e4}, "s"),
@@ -115,6 +118,7 @@ std::vector<SceneKey> make_scene_keys() {
       field_key("mesh.aperture_m", K::number, &Scene::mesh, &MeshSection::aperture_m, length, "m"),
       field_key("mesh.wire_m", K::number, &Scene::mesh, &MeshSection::wire_m, length, "m"),
       field_key("mesh.bead_diameter_m", K::number, &Scene::mesh, &MeshSection::bead_diameter_m, length, "m"),
+      field_key("mesh.bead_aperture", K::choice, &Scene::mesh, &MeshSection::bead_aperture, {}, {}, bead_apertures),
       field_key("vibration.frequency_hz", K::number, &Scene::vibration, &VibrationSection::frequency_hz, {0, 1000}, "Hz"),
       field_key("vibration.amplitude_m", K::number, &Scene::vibration, &VibrationSection::amplitude_m, {0, 0.1}, "m"),
       // TOML integers are signed 64-bit, so that is the seed's range.
@@ -126,6 +130,7 @@ std::vector<SceneKey> make_scene_keys() {
       field_key("particles.small_count", K::integer, &Scene::particles, &ParticlesSection::small_count, count),
       field_key("particles.large_count", K::integer, &Scene::particles, &ParticlesSection::large_count, count),
       field_key("particles.settle", K::boolean, &Scene::particles, &ParticlesSection::settle),
+      field_key("particles.bed_volume_m3", K::number, &Scene::particles, &ParticlesSection::bed_volume_m3, {0, 1}, "m3"),
   };
 }
 

@@ -21,7 +21,8 @@ namespace {
 
 std::string log_file(const SweepJob& job) { return job.out_dir + ".log"; }
 
-// A run of an earlier sweep counts when it ran to the end with exactly these overrides.
+}  // namespace
+
 bool run_finished(const SweepJob& job) {
   std::ifstream in(fs::path(job.out_dir) / "summary.json");
   if (!in) return false;
@@ -32,6 +33,8 @@ bool run_finished(const SweepJob& job) {
     return false;
   }
 }
+
+namespace {
 
 // A sweep's folder: new, empty, an earlier sweep's (continued), or one that holds only this
 // grid's point folders (a sweep.json lost, runs made by hand); anything else needs --force.

@@ -45,6 +45,10 @@ struct SweepPlan {
 };
 int execute_sweep(const SweepPlan& plan, const std::string& dir, int parallel, bool emit_jobs, bool force, bool quiet);
 
+// A run of an earlier sweep counts when it ran to the end (its summary.json is complete) with
+// exactly these overrides.
+bool run_finished(const SweepJob& job);
+
 // Re-reads DIR/sweep.json and the children's timeseries.csv; writes DIR/aggregate.csv.
 // Returns the exit status (1 for I/O, 2 when DIR is not a sweep).
 int aggregate_sweep(const std::string& dir, const std::string& label, bool quiet);

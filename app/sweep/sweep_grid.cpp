@@ -27,7 +27,9 @@ std::string folder_safe(std::string s) {
 std::string last_part(const std::string& key) { return key.substr(key.rfind('.') + 1); }
 
 std::string scene_stem(const std::string& scene) {
-  const std::string stem = std::filesystem::path(scene).stem().string();
+  // a scene file loses its .toml; a preset's name is kept whole ("fig8_woven_a0.75mm")
+  const std::filesystem::path path(scene);
+  const std::string stem = path.extension() == ".toml" ? path.stem().string() : path.filename().string();
   return folder_safe(stem.empty() ? scene : stem);
 }
 

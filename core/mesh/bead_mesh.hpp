@@ -2,7 +2,10 @@
 // bead_diameter_m lying in the mesh mid-plane (z = 0) along the lattice lines.
 //
 // Layout (our choice; the paper gives only the bead size 4.25 mm and the 9.6 mm aperture):
-//  - the clear opening between two parallel chains is aperture_m, so pitch = aperture_m + bead_d;
+//  - mesh.bead_aperture = "between_chains" (default): the clear opening between two parallel
+//    chains is aperture_m, so pitch = aperture_m + bead_d; "passing": aperture_m is the largest
+//    sphere that passes an aperture centre (bead_passing_diameter_m) and the pitch is solved for
+//    it (9.6 mm: pitch 13.14 mm, 8.89 mm between chains);
 //  - chains along x sit at y = (j + 1/2) pitch, chains along y at x = (i + 1/2) pitch;
 //  - a node bead sits at every lattice crossing ((i + 1/2) pitch, (j + 1/2) pitch); along each
 //    side between two nodes the beads are evenly spaced, bead k of a chain at

@@ -24,6 +24,27 @@ namespace sievelab {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The bead layout at a pitch: as many beads per side as fit without overlap (the 1e-9 lets an
+// exact fit count), evenly spaced (bead_mesh.hpp).
+void set_bead_pitch(MeshGeometry& g, double pitch_m) {
+  g.pitch_m = pitch_m;
+  g.beads_per_side = std::max(1, static_cast<int>(std::floor(pitch_m / g.bead_diameter_m * (1.0 + 1e-9))));
+  g.bead_spacing_m = pitch_m / g.beads_per_side;
+}
+
+// The pitch whose passing size (bead_passing_diameter_m) is passing_m, by bisection. The passing
+// size lies between pitch - bead_d (e = 0) and sqrt(2) pitch - bead_d (e = pitch/2), which
+// brackets the pitch; it grows with the pitch at a fixed number of beads per side.
+void set_bead_pitch_for_passing(MeshGeometry& g, double passing_m) {
+  double lo = (passing_m + g.bead_diameter_m) / std::numbers::sqrt2, hi = passing_m + g.bead_diameter_m;
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-15; ++iteration) {
+    const double mid = 0.5 * (lo + hi);
+    set_bead_pitch(g, mid);
+    (bead_passing_diameter_m(g) < passing_m ? lo : hi) = mid;
+  }
+  set_bead_pitch(g, hi);
+}
 }  // namespace
 
 MeshGeometry make_mesh_geometry(const MeshSection& mesh, double column_radius_m) {
@@ -50,13 +71,14 @@ MeshGeometry make_mesh_geometry(const MeshSection& mesh, double column_radius_m)
       g.bottom_z_m = -g.top_z_m;
       break;
     case MeshKind::bead: {
-      g.aperture_m = mesh.aperture_m;
       g.bead_diameter_m = mesh.bead_diameter_m;
-      g.pitch_m = mesh.aperture_m + mesh.bead_diameter_m;
-      // As many beads per side as fit without overlap (the 1e-9 lets an exact fit count).
-      g.beads_per_side =
-          std::max(1, static_cast<int>(std::floor(g.pitch_m / mesh.bead_diameter_m * (1.0 + 1e-9))));
-      g.bead_spacing_m = g.pitch_m / g.beads_per_side;
+      g.aperture_m = mesh.aperture_m;  // the clear opening between chains
+      if (mesh.bead_aperture == BeadAperture::passing) {
+        set_bead_pitch_for_passing(g, mesh.aperture_m);
+        g.aperture_m = g.pitch_m - g.bead_diameter_m;
+      } else {
+        set_bead_pitch(g, mesh.aperture_m + mesh.bead_diameter_m);
+      }
       g.top_z_m = 0.5 * mesh.bead_diameter_m;
       g.bottom_z_m = -g.top_z_m;
       break;

@@ -34,4 +34,18 @@ bool parse_arrangement(const std::string& text, Arrangement& out) {
   return false;
 }
 
+const char* to_string(BeadAperture aperture) {
+  switch (aperture) {
+    case BeadAperture::between_chains: return "between_chains";
+    case BeadAperture::passing: return "passing";
+  }
+  return "?";
+}
+
+bool parse_bead_aperture(const std::string& text, BeadAperture& out) {
+  for (BeadAperture a : {BeadAperture::between_chains, BeadAperture::passing})
+    if (text == to_string(a)) { out = a; return true; }
+  return false;
+}
+
 }  // namespace sievelab

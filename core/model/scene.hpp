@@ -10,11 +10,16 @@ namespace sievelab {
 
 enum class MeshKind { woven, plate, bead, floor, none };
 enum class Arrangement { random, small_top, small_bottom };
+// What mesh.aperture_m measures for the bead mesh (bead_mesh.hpp): the clear opening between two
+// parallel chains, or the largest sphere that passes an aperture's centre.
+enum class BeadAperture { between_chains, passing };
 
 const char* to_string(MeshKind kind);
 const char* to_string(Arrangement arrangement);
 bool parse_mesh_kind(const std::string& text, MeshKind& out);
 bool parse_arrangement(const std::string& text, Arrangement& out);
+const char* to_string(BeadAperture aperture);
+bool parse_bead_aperture(const std::string& text, BeadAperture& out);
 
 struct TimeSection {
   double dt_s = 1e-5;
@@ -61,6 +66,7 @@ struct MeshSection {
   double aperture_m = 8.5e-3;     // clear opening w between wires / bars / bead chains
   double wire_m = 2.125e-3;       // wire gauge d_m (woven), bar width and thickness (plate)
   double bead_diameter_m = 4.25e-3;  // bead mesh only (Shimosaka et al.)
+  BeadAperture bead_aperture = BeadAperture::between_chains;  // bead mesh only
 };
 
 struct VibrationSection {
@@ -76,6 +82,9 @@ struct ParticlesSection {
   int small_count = 281;
   int large_count = 563;
   bool settle = true;             // settle on a closed shutter; it opens at t = 0
+  // 0: the counts as given. > 0: both counts scaled by one factor (their ratio kept) so that the
+  // spheres' total volume is this, e.g. the same bed volume for every size pair (bed.hpp).
+  double bed_volume_m3 = 0;
 };
 
 // An explicit particle; any of them replaces the generated bed (no settling, t = 0 is this state).

@@ -40,11 +40,22 @@ class Grid {  // hash grid of placed particles for the overlap test
 
 }  // namespace
 
+BedCounts bed_counts(const ParticlesSection& spec) {
+  if (!(spec.bed_volume_m3 > 0)) return {spec.small_count, spec.large_count};
+  const auto sphere_m3 = [](double d) { return M_PI / 6 * d * d * d; };
+  const double given_m3 = spec.small_count * sphere_m3(spec.small_diameter_m) +
+                          spec.large_count * sphere_m3(spec.large_diameter_m);
+  if (!(given_m3 > 0)) return {spec.small_count, spec.large_count};
+  const double f = spec.bed_volume_m3 / given_m3;
+  return {static_cast<int>(std::lround(f * spec.small_count)), static_cast<int>(std::lround(f * spec.large_count))};
+}
+
 std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m) {
   Rng rng(spec.seed);
   struct Item { double d; SizeClass c; };
-  std::vector<Item> small(spec.small_count, {spec.small_diameter_m, SizeClass::small});
-  std::vector<Item> large(spec.large_count, {spec.large_diameter_m, SizeClass::large});
+  const BedCounts counts = bed_counts(spec);
+  std::vector<Item> small(counts.small, {spec.small_diameter_m, SizeClass::small});
+  std::vector<Item> large(counts.large, {spec.large_diameter_m, SizeClass::large});
   // the order of insertion; each group gets its own band of the column
   std::vector<std::vector<Item>> groups;
   if (spec.arrangement == Arrangement::small_bottom) groups = {small, large};

@@ -17,6 +17,15 @@ struct BedParticle {
 // (lowest allowed particle bottom), at a loose packing fraction kLoosePacking per layer.
 // Layered arrangements fill one band per size class. Same seed, same bed, on any platform.
 inline constexpr double kLoosePacking = 0.30;
+
+// The counts a generated bed has: particles.small_count and large_count, or, with
+// particles.bed_volume_m3 > 0, both scaled by one factor f so that the spheres' volume
+// f (n_s pi d_s^3 / 6 + n_l pi d_l^3 / 6) is bed_volume_m3, each rounded to the nearest whole
+// sphere (the ratio n_l : n_s kept to within that rounding).
+struct BedCounts {
+  int small = 0, large = 0;
+};
+BedCounts bed_counts(const ParticlesSection& spec);
 std::vector<BedParticle> generate_bed(const ParticlesSection& spec, double region_radius_m, double base_z_m);
 
 }  // namespace sievelab

@@ -2,7 +2,8 @@
 # overwrite, Ctrl-C. Each case of cli_test.sh is one ctest test.
 if(TARGET sievelab)
   set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags
-      installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep bed_cache)
+      installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep bed_cache
+      reproduce_bad_input reproduce_resume reproduce_interrupt)
   foreach(case IN LISTS cases)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>

@@ -330,6 +330,46 @@ sweep_interrupt)
   mentions si/sweep.json '"status": "not started"'
   [ -e si/aggregate.csv ] || fail "no aggregate.csv after the interrupt"
   ;;
+reproduce_bad_input)
+  # an unknown finding, seeds < 1, -j < 1 or a bad --set: exit 2 naming it, nothing created
+  expect 2 "$bin" reproduce fig99 --out rp; mentions err.txt "unknown finding 'fig99'"; mentions err.txt "fig7a"
+  expect 2 "$bin" reproduce fig7a --seeds 0 --out rp; mentions err.txt "--seeds must be at least 1 (got 0)"
+  expect 2 "$bin" reproduce fig7a -j 0 --out rp; mentions err.txt "-j must be at least 1"
+  expect 2 "$bin" reproduce fig7a --set contact.restitution_particle=2 --out rp
+  mentions err.txt "contact.restitution_particle"
+  expect 2 "$bin" reproduce fig7a; mentions err.txt "--out"
+  [ ! -e rp ] || fail "a refused reproduce created its folder"
+  expect 0 "$bin" reproduce --list fig7a; mentions out.txt "fig7_plate_20hz"; mentions out.txt "fig7_bead_20hz"
+  ;;
+reproduce_resume)
+  # a tiny bed dropped onto the mesh (no settling): one seed, then two; the second run starts
+  # only the two seed-2 runs and leaves the seed-1 runs as they were
+  tiny="--set time.duration_s=0.03 --set particles.small_count=4 --set particles.large_count=8 --set particles.settle=false"
+  expect 0 "$bin" reproduce fig7a --seeds 1 -j 2 --out rp $tiny
+  [ -s rp/findings.md ] && [ -s rp/findings.html ] && [ -s rp/findings.json ] || fail "no findings tables"
+  mentions rp/findings.md "Fig. 7a"; mentions rp/findings.md "inconclusive"  # one seed: no spread
+  before=$(md5sum rp/fig7_plate_20hz/seed-1/summary.json rp/fig7_bead_20hz/seed-1/summary.json)
+  expect 0 "$bin" reproduce fig7a --seeds 2 -j 2 --out rp $tiny
+  [ "$(grep -c 'done before' out.txt)" -eq 2 ] || fail "the seed-1 runs were not kept: $(cat out.txt)"
+  [ "$(grep -c 'seed-2 of' out.txt)" -eq 2 ] || fail "the seed-2 runs did not run: $(cat out.txt)"
+  [ "$before" = "$(md5sum rp/fig7_plate_20hz/seed-1/summary.json rp/fig7_bead_20hz/seed-1/summary.json)" ] ||
+    fail "a seed-1 run was run again"
+  mentions rp/findings.md "fig7_bead_20hz 2"
+  ;;
+reproduce_interrupt)
+  # Ctrl-C after the first run finished: exit 130, that run kept and counted in the tables
+  tiny="--set time.duration_s=3 --set particles.small_count=4 --set particles.large_count=8 --set particles.settle=false"
+  "$bin" reproduce fig7a --seeds 2 -j 1 --out ri $tiny >out.txt 2>err.txt &
+  pid=$!
+  for _ in $(seq 1200); do grep -qs '"partial": false' ri/fig7_plate_20hz/seed-1/summary.json && break; sleep 0.05; done
+  kill -INT $pid
+  wait $pid; got=$?
+  [ "$got" -eq 130 ] || fail "exit $got after SIGINT, wanted 130; $(tail -3 err.txt)"
+  mentions ri/fig7_plate_20hz/seed-1/summary.json '"partial": false'
+  mentions ri/findings.md "fig7_plate_20hz"
+  grep -qE "fig7_plate_20hz [12];" ri/findings.md || fail "the finished run is not in the tables: $(head -5 ri/findings.md)"
+  mentions ri/sweep.json '"status": "not started"'
+  ;;
 *) echo "unknown case $case_name"; exit 1 ;;
 esac
 [ $failures -eq 0 ] && echo "ok: $case_name" && exit 0

@@ -49,6 +49,16 @@ TEST(SweepGrid, NoAxesIsOnePointNamedAfterTheScene) {
   EXPECT_EQ(scene_points({"fig6_woven_20hz", "x/fig6_woven_28hz.toml"})[1].name, "fig6_woven_28hz");
 }
 
+// Preset names with dots are names, not files with an extension: fig8's four amplitudes stay
+// four folders.
+TEST(SweepGrid, PresetNamesWithDotsAreKeptWhole) {
+  const auto points = scene_points({"fig8_woven_a1.00mm", "fig8_woven_a1.25mm", "dir/fig10_0.7w_1.1w.toml"});
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0].name, "fig8_woven_a1.00mm");
+  EXPECT_EQ(points[1].name, "fig8_woven_a1.25mm");
+  EXPECT_EQ(points[2].name, "fig10_0.7w_1.1w");
+}
+
 TEST(SweepGrid, FolderNamesHoldNoSlash) {
   const auto points = expand_grid("default", {parse_vary("name=a/b c")});
   EXPECT_EQ(points[0].name, "name=a_b_c");

@@ -69,6 +69,33 @@ TEST(BeadMesh, PassingDiameterFollowsTheLayout) {
   EXPECT_NEAR(largest_passing_diameter_m(g), 10.35e-3, 0.01e-3);
 }
 
+// mesh.bead_aperture = "passing": the 9.6 mm is the largest sphere through an aperture centre
+// (solved for the pitch to 1e-12 m), still three beads per side that do not overlap; the chains
+// then stand 8.89 mm apart. Brute force: a sphere 1 um smaller than the passing size dropped
+// through the centre misses every bead, one 1 um larger touches one.
+TEST(BeadMesh, PassingLayoutPassesExactlyTheAperture) {
+  MeshSection m;
+  m.kind = MeshKind::bead;
+  m.aperture_m = 9.6e-3;
+  m.bead_aperture = BeadAperture::passing;
+  const MeshGeometry g = make_mesh_geometry(m, 0.1);
+  EXPECT_NEAR(largest_passing_diameter_m(g), 9.6e-3, 1e-12);
+  ASSERT_EQ(g.beads_per_side, 3);
+  EXPECT_GE(g.bead_spacing_m, g.bead_diameter_m);
+  EXPECT_NEAR(g.pitch_m, (9.6e-3 + 4.25e-3) * 3 / std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(g.aperture_m, g.pitch_m - g.bead_diameter_m, 1e-15);
+  const auto touches = [&](double d) {
+    MeshContact out[kMaxMeshContacts];
+    for (double z = 0.02; z > -0.02; z -= 1e-5)
+      if (mesh_contacts(g, Vec3(0, 0, z), 0.5 * d, out) > 0) return true;
+    return false;
+  };
+  EXPECT_FALSE(touches(9.6e-3 - 1e-6));
+  EXPECT_TRUE(touches(9.6e-3 + 1e-6));
+  // the default layout is as before: pitch = aperture + bead
+  EXPECT_EQ(paper_bead().pitch_m, 9.6e-3 + 4.25e-3);
+}
+
 // A 1.2 w sphere resting in an aperture touches the eight side beads around it, each a distinct
 // feature; shifted by 2 um it touches the same eight with the same ids (the history key).
 TEST(BeadMesh, OversizeSphereTouchesEightDistinctBeads) {
