@@ -144,6 +144,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   reproduce_cmd->add_flag("--list", reproduce.list, "list the findings and the presets behind each; run nothing");
+  reproduce_cmd->add_flag("--judge-only", reproduce.judge_only, "run nothing: the tables from the runs finished so "
+                                                                "far (DIR/jobs.txt lists them all)");
   reproduce_cmd->add_flag("--force", reproduce.force, "run every preset again");
   reproduce_cmd->add_flag("-q,--quiet", reproduce.quiet, "no progress output");
 

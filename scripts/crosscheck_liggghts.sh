@@ -4,8 +4,9 @@
 # t = 0 bed, contact parameters, meshes, vibration), in LIGGGHTS. Writes the seed-mean residue
 # curves and their seed-to-seed standard deviation, and the wall times of both codes.
 # Usage: scripts/crosscheck_liggghts.sh [--sievelab BIN] [--seeds "1 2 3"] [--work DIR]
-#        [--out-csv FILE] [--set KEY=VALUE ...]   (extra --set go to both codes)
-# Default scene: 200 spheres (67 small, 133 large), plate mesh, 28 Hz, 1.5 mm, 0.3 s.
+#        [--out-csv FILE] [--scene SCENE] [--set KEY=VALUE ...]   (extra --set go to both codes)
+# Default scene: 200 spheres (67 small, 133 large), plate mesh, 28 Hz, 1.5 mm, 0.3 s; --scene
+# takes a scene file or a preset instead (e.g. fig10_0.9w_1.1w --set mesh.kind=plate).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${SIEVELAB:-$here/build/app/sievelab}"
@@ -13,6 +14,7 @@ seeds="1 2 3"
 work="$(mktemp -d /tmp/crosscheck.XXXXXX)"
 out_csv="$here/docs/results/crosscheck_liggghts.csv"
 extra=()
+scene=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --sievelab) bin="$2"; shift 2 ;;
@@ -20,11 +22,13 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --out-csv) out_csv="$2"; shift 2 ;;
     --set) extra+=(--set "$2"); shift 2 ;;
+    --scene) scene="$2"; shift 2 ;;
     *) echo "crosscheck_liggghts: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 command -v liggghts >/dev/null || { echo "crosscheck_liggghts: liggghts not on PATH" >&2; exit 2; }
 mkdir -p "$work"
+if [ -z "$scene" ]; then
 scene="$work/crosscheck.toml"
 cat > "$scene" <<'TOML'
 name = "crosscheck_plate_200"
@@ -42,6 +46,7 @@ amplitude_m = 1.5e-3
 small_count = 67
 large_count = 133
 TOML
+fi
 times="$work/wall_times.txt"; : > "$times"
 for s in $seeds; do
   sets=(--set "particles.seed=$s" "${extra[@]}")

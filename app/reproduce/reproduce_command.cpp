@@ -128,7 +128,9 @@ int reproduce_command(const ReproduceOptions& o) {
   plan.label = kLabel;
   plan.user_sets = o.sets;
   plan.seeds = o.seeds;
-  const int ran = execute_sweep(plan, o.out_dir, o.parallel, false, o.force, o.quiet);
+  // --judge-only: the sweep's files (sweep.json, jobs.txt) written, nothing run
+  const int ran = execute_sweep(plan, o.out_dir, o.parallel, o.judge_only, o.force && !o.judge_only,
+                                o.quiet || o.judge_only);
   if (!fs::exists(fs::path(o.out_dir) / "sweep.json")) return ran;  // refused before any run
   const int written = write_tables(o, findings);
   return ran != kExitOk ? ran : written;

@@ -355,6 +355,10 @@ reproduce_resume)
   [ "$before" = "$(md5sum rp/fig7_plate_20hz/seed-1/summary.json rp/fig7_bead_20hz/seed-1/summary.json)" ] ||
     fail "a seed-1 run was run again"
   mentions rp/findings.md "fig7_bead_20hz 2"
+  # --judge-only: nothing runs, the tables count what finished, jobs.txt lists the missing runs
+  expect 0 "$bin" reproduce fig7a --seeds 3 --judge-only --out rp $tiny
+  [ ! -e rp/fig7_plate_20hz/seed-3 ] || fail "--judge-only ran seed 3"
+  mentions rp/findings.md "fig7_bead_20hz 2"; mentions rp/jobs.txt "particles.seed=3"
   ;;
 reproduce_interrupt)
   # Ctrl-C after the first run finished: exit 130, that run kept and counted in the tables
