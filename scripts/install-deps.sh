@@ -3,7 +3,8 @@
 #   scripts/install-deps.sh            everything: core, CLI, off-screen renderer, window, tests
 #   scripts/install-deps.sh --headless core + CLI + tests only (no GLFW, no ImGui)
 #   scripts/install-deps.sh --peers    also the peer DEM codes (LIGGGHTS, LAMMPS) for bench/cross-checks,
-#                                      clang (fuzzing) and python3-meshio (reads the VTK dumps back in a test)
+#                                      clang (fuzzing), python3-meshio (reads the VTK dumps back in a test) and
+#                                      python3-matplotlib (the cross-check plot)
 set -euo pipefail
 headless=0; peers=0
 for a in "$@"; do
@@ -22,7 +23,8 @@ if [ "$headless" = 0 ]; then
   pkgs+=(libglfw3-dev libimgui-dev xvfb xauth)
 fi
 if [ "$peers" = 1 ]; then
-  pkgs+=(liggghts lammps clang python3-meshio)  # peers, the fuzz compiler, an independent VTK reader
+  pkgs+=(liggghts lammps clang python3-meshio python3-matplotlib)  # peers, the fuzz compiler, an independent VTK
+  # reader, and the plots of the cross-check (scripts/plot_crosscheck.py)
 fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq

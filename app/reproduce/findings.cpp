@@ -24,6 +24,8 @@ RunMeasure late_rate() { return {MeasureKind::rate, "residue", 1.0, 2.0}; }
 RunMeasure held_plugs() { return {MeasureKind::held, "", 0.4, 2.0}; }
 const RunMeasure kSmallBottom = mean_of("small_bottom_fraction", 0.0, 2.0);
 const RunMeasure kBlocked = mean_of("blocked_fraction", 0.4, 2.0);
+const RunMeasure kReachedBottom{MeasureKind::value_at, "small_reached_bottom_fraction", 2.0, 0};
+const RunMeasure kTouchedMesh{MeasureKind::value_at, "small_touched_mesh_fraction", 2.0, 0};
 
 Claim more_than(double margin) { return {ClaimKind::positive, margin}; }
 Claim alike(double margin) { return {ClaimKind::within, margin}; }
@@ -111,7 +113,7 @@ std::vector<Finding> make_findings() {
                  more_than(kVelocityMargin_mps),
                  "m/s"}}};
   for (const std::string& p : kWoven25) fig9.claims[0].terms.push_back({p, 0.25, v_early});
-  for (const std::string& p : {"fig8_woven_a1.00mm", "fig8_woven_a1.25mm", "fig8_woven_a1.75mm"})
+  for (const char* p : {"fig8_woven_a1.00mm", "fig8_woven_a1.25mm", "fig8_woven_a1.75mm"})
     fig9.claims.push_back(below(std::string("mean v_rel 0.2–0.6 s: 0.75 mm below ") + p, "fig8_woven_a0.75mm", p,
                                 mean_of("rel_velocity_mps", 0.2, 0.6), kVelocityMargin_mps, "m/s"));
   f.push_back(fig9);
@@ -119,7 +121,7 @@ std::vector<Finding> make_findings() {
                 "0.9w/1.1w sieves much slower than the other three pairs; 0.7w/1.1w sieves close to 0.7w/1.3w and "
                 "0.9w/1.3w (woven, 28 Hz, A = 1.5 mm)",
                 {}};
-  for (const std::string& p : {"fig10_0.7w_1.1w", "fig10_0.7w_1.3w", "fig10_0.9w_1.3w"})
+  for (const char* p : {"fig10_0.7w_1.1w", "fig10_0.7w_1.3w", "fig10_0.9w_1.3w"})
     fig10.claims.push_back(below("R(2 s): " + std::string(p) + " below fig10_0.9w_1.1w", p, "fig10_0.9w_1.1w",
                                  residue_at(2), kResidueMargin));
   fig10.claims.push_back({"R(2 s) of 0.7w/1.1w within 0.10 of the mean of the two 1.3w pairs",
@@ -151,6 +153,16 @@ std::vector<Finding> make_findings() {
                       "fig10_0.7w_1.3w", kSmallBottom, kResidueMargin),
                 below("order: 0.9w/1.1w below 0.7w/1.1w (small at bottom, run mean)", "fig10_0.9w_1.1w",
                       "fig10_0.7w_1.1w", kSmallBottom, kResidueMargin),
+                // the two cumulative measures of timeseries.csv (README): the share of the small
+                // spheres that had reached the bottom layer, or touched the mesh, by 2 s
+                below("order: 0.7w/1.1w below 0.7w/1.3w (small reached the bottom layer by 2 s)", "fig10_0.7w_1.1w",
+                      "fig10_0.7w_1.3w", kReachedBottom, kResidueMargin),
+                below("order: 0.9w/1.1w below 0.7w/1.1w (small reached the bottom layer by 2 s)", "fig10_0.9w_1.1w",
+                      "fig10_0.7w_1.1w", kReachedBottom, kResidueMargin),
+                below("order: 0.7w/1.1w below 0.7w/1.3w (small touched the mesh by 2 s)", "fig10_0.7w_1.1w",
+                      "fig10_0.7w_1.3w", kTouchedMesh, kResidueMargin),
+                below("order: 0.9w/1.1w below 0.7w/1.1w (small touched the mesh by 2 s)", "fig10_0.9w_1.1w",
+                      "fig10_0.7w_1.1w", kTouchedMesh, kResidueMargin),
                 {"rough value: 0.7w/1.3w within 0.10 of 50 %", kSmallBottom.describe() + " of fig10_0.7w_1.3w − 0.50",
                  -0.50, {{"fig10_0.7w_1.3w", 1, kSmallBottom}}, alike(kLikeMargin)},
                 {"rough value: 0.7w/1.1w within 0.10 of 27 %", kSmallBottom.describe() + " of fig10_0.7w_1.1w − 0.27",

@@ -11,7 +11,7 @@ namespace sievelab {
 
 // c * (the seed mean of a per-run measure of one preset)
 struct Term {
-  std::string preset;
+  std::string preset = "";
   double coefficient = 1;
   RunMeasure measure;
 };
@@ -22,7 +22,7 @@ struct ClaimSpec {
   double constant = 0;    // c0 of L
   std::vector<Term> terms;
   Claim claim;
-  std::string unit;       // of L ("", "1/s", "m/s")
+  std::string unit = "";  // of L ("", "1/s", "m/s")
 };
 
 struct Finding {
