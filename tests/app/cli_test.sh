@@ -361,17 +361,18 @@ reproduce_resume)
   mentions rp/findings.md "fig7_bead_20hz 2"; mentions rp/jobs.txt "particles.seed=3"
   ;;
 reproduce_interrupt)
-  # Ctrl-C after the first run finished: exit 130, that run kept and counted in the tables
+  # Ctrl-C after the first run (fig7_bead_20hz, seed 1) finished: exit 130, that run kept and
+  # counted in the tables, the other preset not started
   tiny="--set time.duration_s=3 --set particles.small_count=4 --set particles.large_count=8 --set particles.settle=false"
   "$bin" reproduce fig7a --seeds 2 -j 1 --out ri $tiny >out.txt 2>err.txt &
   pid=$!
-  for _ in $(seq 1200); do grep -qs '"partial": false' ri/fig7_plate_20hz/seed-1/summary.json && break; sleep 0.05; done
+  for _ in $(seq 1200); do grep -qs '"partial": false' ri/fig7_bead_20hz/seed-1/summary.json && break; sleep 0.05; done
   kill -INT $pid
   wait $pid; got=$?
   [ "$got" -eq 130 ] || fail "exit $got after SIGINT, wanted 130; $(tail -3 err.txt)"
-  mentions ri/fig7_plate_20hz/seed-1/summary.json '"partial": false'
+  mentions ri/fig7_bead_20hz/seed-1/summary.json '"partial": false'
   mentions ri/findings.md "fig7_plate_20hz"
-  grep -qE "fig7_plate_20hz [12];" ri/findings.md || fail "the finished run is not in the tables: $(head -5 ri/findings.md)"
+  grep -qE "fig7_bead_20hz [12];" ri/findings.md || fail "the finished run is not in the tables: $(head -5 ri/findings.md)"
   mentions ri/sweep.json '"status": "not started"'
   ;;
 *) echo "unknown case $case_name"; exit 1 ;;
