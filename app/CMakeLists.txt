@@ -63,6 +63,12 @@ add_library(sievelab_app_lib STATIC
   report/report_html.cpp
   report/report_labels.cpp
   report/report_command.cpp
+  # reproduce: the paper's findings, judged over seeds
+  reproduce/verdict.cpp
+  reproduce/run_measures.cpp
+  reproduce/findings.cpp
+  reproduce/findings_eval.cpp
+  reproduce/reproduce_command.cpp
   # export: the LIGGGHTS deck and STL meshes
   export/stl_mesh.cpp
   export/liggghts_deck.cpp)

@@ -25,7 +25,8 @@ namespace {
 
 std::string log_file(const SweepJob& job) { return job.out_dir + ".log"; }
 
-// A run of an earlier sweep counts when it ran to the end with exactly these overrides.
+}  // namespace
+
 bool run_finished(const SweepJob& job) {
   std::ifstream in(fs::path(job.out_dir) / "summary.json");
   if (!in) return false;
@@ -36,6 +37,8 @@ bool run_finished(const SweepJob& job) {
     return false;
   }
 }
+
+namespace {
 
 // Whether a sweep's folder holds an earlier sweep (continued) or only this grid's point folders
 // (a sweep.json lost, runs made by hand).

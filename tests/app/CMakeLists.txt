@@ -3,7 +3,8 @@
 if(TARGET sievelab)
   set(cases usage check presets run_outputs no_overwrite stability_stop core_scene_error interrupt frames_flags
       installed_layout resume sweep_grid sweep_emit_jobs sweep_bad_input sweep_interrupt report_sweep bed_cache
-      export_injection folder_lock force_keeps_user_files symlink_temporaries full_disk sighup resume_checks_csv)
+      export_injection folder_lock force_keeps_user_files symlink_temporaries full_disk sighup resume_checks_csv
+      reproduce_bad_input reproduce_resume reproduce_interrupt)
   foreach(case IN LISTS cases)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sievelab>
