@@ -110,7 +110,7 @@ if(SIEVELAB_BUILD_FUZZ)
   target_link_options(liggghts_export_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
-# ---- GUI (sievelab-gui): owned by the window's engineer --------------------------------------
+# ---- GUI (sievelab-gui) ----------------------------------------------------------------------
 # The window needs GLFW and ImGui; app/gui/CMakeLists.txt defines the target `sievelab-gui`
 # (it may link sievelab_app_lib for loading and saving scenes).
 if(SIEVELAB_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)

@@ -1,5 +1,5 @@
 // The force a mesh feature puts on a sphere, through the simulation's force stage, against the
-// analytic contact the mesh engineer chose (core/mesh/woven_mesh.cpp, bead_mesh.cpp,
+// analytic contact the meshes use (core/mesh/woven_mesh.cpp, bead_mesh.cpp,
 // plate_mesh.cpp):
 //   wire:  sphere on a round cylinder, Johnson (1985) Sec. 4.2: principal relative radii
 //          R' = r (along the wire) and R'' = r rc / (r + rc) (across it), equivalent radius
