@@ -95,6 +95,7 @@ struct Run {
   std::string identity;  // the state file's scene text (scene_identity)
   RunSummary summary;
   std::optional<FileLock> lock;  // on dir, from the folder's check to the end
+  bool made_dir = false;         // dir did not exist before this run
   std::optional<Simulation> sim;
   std::unique_ptr<FrameSink> frames;
   std::unique_ptr<VtkSeries> vtk;
@@ -127,6 +128,8 @@ void open_run(Run& run) {
   run.loaded = load_scene_file(resolve_scene_argument(o.scene), o.sets);
   check_frame_options(o.frames);
   check_run_flags(o);
+  std::error_code ec;
+  run.made_dir = !fs::exists(run.dir, ec);
   if (o.resume) {
     check_resumable(run.dir);
     run.lock.emplace(claim_output_folder(run.dir, false, "run", [](const fs::path&) { return true; }));
@@ -138,6 +141,15 @@ void open_run(Run& run) {
   }
   run.identity = scene_identity(run.loaded.scene);
   fill_from_scene(run.summary, run.loaded, o);
+}
+
+// A run refused before its first file leaves no folder behind: the one it made holds only the
+// lock and the record of outputs.
+void forget_new_folder(Run& run) {
+  run.lock.reset();
+  std::error_code ec;
+  for (const char* name : {kLockFileName, kOutputRecordName}) fs::remove(run.dir / name, ec);
+  fs::remove(run.dir, ec);  // only when empty
 }
 
 // Stage 2: the simulation (the bed built, not settled) after every pre-flight test that
@@ -152,7 +164,10 @@ std::optional<int> make_simulation(Run& run) {
     return std::nullopt;
   }
   std::fprintf(stderr, "sievelab run: %s\n", built.message.c_str());
-  if (!built.stop || run.options.resume) return built.status;  // a resumed run's files stay as they are
+  if (!built.stop || run.options.resume) {  // a resumed run's files stay as they are
+    if (run.made_dir) forget_new_folder(run);
+    return built.status;
+  }
   note_stop(run.summary, *built.stop);
   return run.finish(built.status);
 }
@@ -171,7 +186,7 @@ std::optional<int> restore_run(Run& run) {
   Simulation& sim = *run.sim;
   try {  // a refused state changes no file of the run
     load_state_file(sim, run.dir / kStateFileName, run.identity);
-    if (check_outputs_against_state(run.dir, sim.snapshot().curve, sim.time_s()))
+    if (check_outputs_against_state(run.dir, sim.snapshot().curve, sim.time_s(), sim.time_step().dt_s))
       std::fprintf(stderr, "sievelab run: note: %s did not end at the saved state; rewritten from it\n",
                    (run.dir / "timeseries.csv").string().c_str());
   } catch (const StateFileError& e) {

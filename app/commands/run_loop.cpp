@@ -17,10 +17,15 @@ fs::path RunOutputs::recorded(const fs::path& dir, const std::string& name) {
   return dir / name;
 }
 
+fs::path RunOutputs::rewritten(const fs::path& dir, const std::string& name) {
+  fs::remove(dir / name);  // a resumed run writes it anew, whole, from the state
+  return recorded(dir, name);
+}
+
 RunOutputs::RunOutputs(const fs::path& dir, bool particles, bool append, const Simulation& sim)
     : timeseries_(recorded(dir, "timeseries.csv"), kTimeseriesHeader, append),
       blocking_(recorded(dir, "blocking.csv"), kBlockingHeader, append),
-      cycles_(recorded(dir, "cycles.csv"), kCyclesHeader) {
+      cycles_(rewritten(dir, "cycles.csv"), kCyclesHeader) {
   record_cycles(sim);
   if (!particles) return;
   const bool continued = append && fs::exists(dir / "particles.csv");

@@ -30,6 +30,8 @@ class RunOutputs {
  private:
   // dir / name, entered in the folder's record of what runs wrote (app/outputs/output_folder.hpp)
   static std::filesystem::path recorded(const std::filesystem::path& dir, const std::string& name);
+  // the same, the file removed first (it is written whole from the simulation's state)
+  static std::filesystem::path rewritten(const std::filesystem::path& dir, const std::string& name);
   CsvFile timeseries_;
   CsvFile blocking_;
   CsvFile cycles_;

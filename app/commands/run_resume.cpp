@@ -90,8 +90,13 @@ void drop_rows_after(const fs::path& csv, double t_s) {
   write_file_atomically(csv, text);
 }
 
-bool check_outputs_against_state(const fs::path& dir, const std::vector<Sample>& curve, double t_s) {
-  if (curve.empty()) return false;
+bool check_outputs_against_state(const fs::path& dir, const std::vector<Sample>& state_curve, double state_t_s,
+                                 double dt_s) {
+  if (state_curve.empty()) return false;
+  // the rows hold times rounded to the step's resolution (app/commands/run_loop.cpp)
+  std::vector<Sample> curve = state_curve;
+  for (Sample& s : curve) s.t_s = round_to_resolution(s.t_s, dt_s);
+  const double t_s = round_to_resolution(state_t_s, dt_s);
   const Sample& last = curve.back();
   check_last_sample_rows(dir / "blocking.csv", last.t_s, t_s, last.blocked_apertures);
   check_last_sample_rows(dir / "particles.csv", last.t_s, t_s, last.particles_left);

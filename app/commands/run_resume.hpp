@@ -34,7 +34,9 @@ void drop_rows_after(const std::filesystem::path& csv, double t_s);
 // run wrote). timeseries.csv, which the curve holds whole, is rewritten from it when it does
 // not (a note says so; returns true then); blocking.csv and particles.csv (if present) cannot
 // be rebuilt: UsageError (exit 2) naming the file and what is missing, nothing changed.
-bool check_outputs_against_state(const std::filesystem::path& dir, const std::vector<Sample>& curve, double t_s);
+// Times are compared as the rows hold them, rounded to dt_s's resolution.
+bool check_outputs_against_state(const std::filesystem::path& dir, const std::vector<Sample>& curve, double t_s,
+                                 double dt_s);
 
 // Due times of a periodic action on the run's clock: every_s <= 0 never.
 class Schedule {

@@ -17,7 +17,10 @@ def test_state_hash_and_timeseries_equal_the_cli_without_the_bed_cache(small_run
     assert small_run.step_count == summary["total_steps"]
     ours = small_run.timeseries()
     for key in COLUMNS:  # the CSV's shortest round-trip decimals read back to the same doubles
-        np.testing.assert_array_equal(ours[key], csv_columns[key], err_msg=key)
+        if key == "t_s":  # the CSV rounds times to the step's resolution (0.03, not 0.029999999999998948)
+            np.testing.assert_allclose(ours[key], csv_columns[key], rtol=0, atol=1e-12, err_msg=key)
+        else:
+            np.testing.assert_array_equal(ours[key], csv_columns[key], err_msg=key)
 
 
 def test_state_hash_equals_the_cli_with_the_bed_cache_and_two_threads(small_run, tmp_path):

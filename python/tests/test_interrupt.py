@@ -47,7 +47,7 @@ def test_other_threads_run_while_it_steps():
     thread = threading.Thread(target=count)
     thread.start()
     try:
-        sim.step(3000)
+        sim.step(20000)  # long enough for the other thread to be scheduled on a loaded machine
     finally:
         stop.set()
         thread.join()

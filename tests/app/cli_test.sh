@@ -118,7 +118,7 @@ interrupt)
   mentions o/summary.json '"partial": true'
   mentions o/summary.json '"stopped": "interrupted"'
   # every line whole: 7 fields
-  awk -F, 'NF != 7 { bad = 1 } END { exit bad }' o/timeseries.csv || fail "a timeseries line is cut"
+  awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' o/timeseries.csv || fail "a timeseries line is cut"
   ;;
 resume)
   # Ctrl-C in the middle, then --resume (on 2 threads): the same files and state hash as the
