@@ -1,6 +1,31 @@
 # render: the off-screen renderer (snapshots and plots to images), OpenGL 3.3 core through an
 # OSMesa or EGL surfaceless context. Added by the top-level file when one of them and stb exist.
-file(GLOB SIEVELAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(SIEVELAB_RENDER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/aperture_marks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/colour_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/egl_context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/embedded_font.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/font_atlas.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frame_annotation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frame_writer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl_api.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl_context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gpu_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/image.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/offscreen_target.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/osmesa_context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/particle_filter.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plot_layout.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plot_presets.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plot_renderer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shader_program.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shader_sources.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared_library.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sieve_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_renderer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sphere_batch.cpp
+)
 file(GLOB SIEVELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
 
