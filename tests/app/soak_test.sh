@@ -13,7 +13,8 @@ seed=${SOAK_SEED:-$(( $(date +%s) % 100000 ))}
 RANDOM=$seed
 echo "soak: seed $seed (SOAK_SEED=$seed repeats it)"
 sc=$scenes/resume_bed.toml
-args=(--threads 1 --quiet --set time.duration_s=0.6)
+# long enough (several seconds of wall time on an idle machine) that every signal lands mid-run
+args=(--threads 1 --quiet --set time.duration_s=12)
 hash() { grep -o '"state_hash": "[0-9a-f]*"' "$1"; }
 
 "$bin" run "$sc" --out whole "${args[@]}" >whole.log 2>&1 || { echo "FAIL: the uninterrupted run: $(cat whole.log)"; exit 1; }
