@@ -1,127 +1,235 @@
 #!/usr/bin/env bash
-# The peer benchmark of issue 7 in one command: the same scene in sievelab and, when
-# `liggghts` is installed, in LIGGGHTS 3.8 (bench/peers/run_liggghts.sh), in the same run.
-# LIGGGHTS settles the bed; sievelab starts from LIGGGHTS' settled state (its write_dump), so
-# both vibrate the same bed; without LIGGGHTS sievelab uses its own settled bed (cached).
-# --reps rounds, each LIGGGHTS then sievelab on the same fresh bed (seed = round). Prints, per
-# code and thread count, the median of the rounds' runs: wall time of the timed run,
-# particle-steps per second, real-time factor, the ratio sievelab / LIGGGHTS, the bed's mean
-# height and contacts per particle, and sievelab's peak RSS (/usr/bin/time -v); then the median
-# over rounds of each round's own ratio (the runs of one round see the same, drifting, host).
-#   bench/run_bench.sh                                 # floor, 844 particles, 0.2 s, 3 reps, 1 and 2 threads
-#   bench/run_bench.sh --scene woven --no-peer         # a sieve (sievelab only: LIGGGHTS has the floor here)
-#   bench/run_bench.sh --scale 10 --reps 1 --timed-s 0.05
-# Needs the build with -DSIEVELAB_BUILD_BENCH=ON (--build DIR, default build/).
+# Every speed and memory target of the bench (bench/README.md "Targets") in one command, with
+# the machine, the load and the commit. Five blocks, each in --rounds interleaved rounds (the
+# runs of one round sit side by side in time, so they see the same, drifting, host):
+#   1 rtf     `sievelab run default --set time.duration_s=0.5` on 2 threads (and 1), bed from the
+#             settled-bed cache: summary.json real_time_factor             target >= 1.0 (2 thr)
+#   2 floor   one thread, vibrated floor, particle-steps/s against LIGGGHTS 3.8, on LIGGGHTS'
+#             settled bed (its write_dump) and on sievelab's (make_scene.py from-sievelab)
+#                                                                          target >= 2.0x both
+#   3 plate   one thread, plate sieve (LIGGGHTS: the plate STL, fix mesh/surface + move/mesh
+#             wiggle), same bed (LIGGGHTS' settled dump), same dt              target >= 50x
+#   4 scale   cost per particle-step at 84,400 against 844, one vibration cycle, 1 and 2
+#             threads (sievelab_step_probe --scale 100)                      target <= 1.3x
+#   5 memory  peak RSS (/usr/bin/time -v) of `sievelab run default` with and without frames,
+#             `sievelab check default`, and runs of the same settled bed at 844 and 84,400
+#             spheres; the increment per particle     targets < 150 MB at 84,400, < 1 KiB/particle
+#   bench/run_bench.sh                      # all blocks, 3 rounds (~15 min on a quiet machine)
+#   bench/run_bench.sh --quick              # tiny timed windows, 1 round (a few minutes)
+#   bench/run_bench.sh --only "2 3" --rounds 5
+# Needs the build with -DSIEVELAB_BUILD_BENCH=ON (--build DIR, default build/) and its targets
+# sievelab and sievelab_step_probe; LIGGGHTS (`liggghts`) for blocks 2 and 3. Settled beds of
+# the probe are cached in --cache-dir (default BUILD/bench, as sievelab_bench_step's): the
+# first run settles the 84,400 bed once (minutes). Result lines stay in --work.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-build="${here}/../build" reps=3 threads="1 2" scene=floor scale=1 timed_s=0.2 peer=1 work=""
+build="${here}/../build" rounds=3 quick=0 only="1 2 3 4 5" work="" cache_dir=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
-    --reps) reps="$2"; shift 2 ;;
-    --threads) threads="$2"; shift 2 ;;
-    --scene) scene="$2"; shift 2 ;;
-    --scale) scale="$2"; shift 2 ;;
-    --timed-s) timed_s="$2"; shift 2 ;;
-    --no-peer) peer=0; shift ;;
+    --rounds|--reps) rounds="$2"; shift 2 ;;  # (--reps: the same)
+    --quick) quick=1; shift ;;
+    --only) only="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
+    --cache-dir) cache_dir="$2"; shift 2 ;;
+    -h|--help) sed -n 2,26p "$0"; exit 0 ;;
     *) echo "run_bench.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
-probe="${build}/bench/sievelab_step_probe"
-[ -x "$probe" ] || { echo "no $probe: configure with -DSIEVELAB_BUILD_BENCH=ON and build sievelab_step_probe" >&2; exit 2; }
-[ -n "$work" ] || work="$(mktemp -d /tmp/sievelab-bench.XXXXXX)"
-mkdir -p "$work"
-results="$work/results.txt"
-: > "$results"
-
-# get(line, key): the value of key=value in a result line (for the awk programs below)
-awk_get='function get(line, key,   i, n, kv, f) { n = split(line, f, " ")
-  for (i = 1; i <= n; i++) { split(f[i], kv, "="); if (kv[1] == key) return kv[2] } return "" }'
-
-# median (by wall_s) of the result lines on stdin
-median_line() {
-  awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^wall_s=/) { split($i, kv, "="); w[NR] = kv[2] } line[NR] = $0 }
-       END { n = NR; for (i = 1; i <= n; i++) idx[i] = i
-             for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (w[idx[j]] < w[idx[i]]) { t = idx[i]; idx[i] = idx[j]; idx[j] = t }
-             if (n > 0) print line[idx[int((n + 1) / 2)]] " stat=median_of_" n }'
-}
-
-# Rounds, interleaved: in each, LIGGGHTS settles its bed (seed = round) and times its run, then
-# sievelab vibrates that same bed on each thread count. The host is shared and its speed drifts
-# by tens of per cent over minutes; runs side by side in time see the same machine, so each
-# round gives its own ratio, and the table quotes the median of those beside the medians of
-# each code's runs.
-with_peer=0
-if [ "$peer" = 1 ] && [ "$scene" = floor ] && command -v liggghts >/dev/null; then
-  with_peer=1
-elif [ "$peer" = 1 ] && [ "$scene" = floor ]; then
-  echo "# liggghts not installed (apt-get install liggghts): sievelab only" >&2
-fi
-: > "$work/liggghts.txt"
-for t in $threads; do : > "$work/sievelab.$t.txt"; done
-for rep in $(seq 1 "$reps"); do
-  dump_arg=()
-  if [ "$with_peer" = 1 ]; then
-    echo "# round ${rep}/${reps}: LIGGGHTS, scene floor, scale ${scale}" >&2
-    "${here}/peers/run_liggghts.sh" --reps 1 --seed "$rep" --scale "$scale" --timed-s "$timed_s" \
-      --work "$work/liggghts.$rep" | sed "s/ run=1\( \|\$\)/ run=${rep}\1/" >> "$work/liggghts.txt"
-    dump_arg=(--dump "$work/liggghts.$rep/settled.1.dump")
-  fi
-  for t in $threads; do
-    /usr/bin/time -v -o "$work/time.$t.$rep" "$probe" --mesh "$scene" --scale "$scale" --threads "$t" \
-      --timed-s "$timed_s" --cache-dir "$work" "${dump_arg[@]}" | sed "s/ run=1\( \|\$\)/ run=${rep}\1/" > "$work/probe.$t.$rep"
-    rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$work/time.$t.$rep")
-    sed "s/\$/ time_v_max_rss_kib=${rss}/" "$work/probe.$t.$rep" >> "$work/sievelab.$t.txt"
-  done
+build="$(realpath "$build")"
+probe="${build}/bench/sievelab_step_probe" app="${build}/app/sievelab"
+for x in "$probe" "$app"; do
+  [ -x "$x" ] || { echo "run_bench.sh: no $x (configure with -DSIEVELAB_BUILD_BENCH=ON, build sievelab and sievelab_step_probe)" >&2; exit 2; }
 done
-if [ "$with_peer" = 1 ]; then median_line < "$work/liggghts.txt" >> "$results"; fi
-for t in $threads; do median_line < "$work/sievelab.$t.txt" >> "$results"; done
+[ -n "$cache_dir" ] || cache_dir="${build}/bench"
+[ -n "$work" ] || work="$(mktemp -d /tmp/sievelab-bench.XXXXXX)"
+mkdir -p "$work" "$cache_dir"
+work="$(realpath "$work")"
+make_scene="python3 ${here}/peers/make_scene.py"
 
-# the median over rounds of sievelab / LIGGGHTS (one rank) in particle-steps per wall second
-round_ratios=""
-if [ "$with_peer" = 1 ]; then
-  for t in $threads; do
-    r=$(awk "$awk_get"'
-      FNR == 1 { file++ }
-      { run = get($0, "run"); ps = get($0, "particle_steps_per_s") }
-      file == 1 { ref[run] = ps }
-      file == 2 && ref[run] > 0 { k++; q[k] = ps / ref[run] }
-      END { for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { x = q[i]; q[i] = q[j]; q[j] = x }
-            if (k > 0) printf "%.2f (rounds:", q[int((k + 1) / 2)]; for (i = 1; i <= k; i++) printf " %.2f", q[i]; if (k > 0) printf ")" }
-    ' "$work/liggghts.txt" "$work/sievelab.$t.txt")
-    # and the fastest run of each against the other's fastest: the runs least disturbed by the
-    # host (whose slow spells are per process: a run is either ~25 % slow throughout or not)
-    b=$(awk "$awk_get"'
-             FNR == 1 { file++ }
-             { w = get($0, "wall_s") + 0; if (!(file in best) || w < best[file]) best[file] = w }
-             END { if (best[2] > 0) printf "%.2f (%.4f s against %.4f s)", best[1] / best[2], best[2], best[1] }' \
-        "$work/liggghts.txt" "$work/sievelab.$t.txt")
-    round_ratios="${round_ratios}sievelab ${t} thread(s) / LIGGGHTS 1 rank, median over rounds: ${r}; fastest run against fastest run: ${b}\n"
+# the timed windows (simulated seconds): full, or --quick
+cycle_s=0.0357142857  # one vibration period at 28 Hz: 3,571 steps of 1e-5 s
+if [ "$quick" = 1 ]; then
+  rounds=1 rtf_s=0.05 floor_s=0.02 plate_s=0.01 scan_s=0.00714 run_s=0.1 big_run_s=0.002
+else
+  rtf_s=0.5 floor_s=0.2 plate_s=0.2 scan_s=$cycle_s run_s="" big_run_s=0.02
+fi
+has_peer=0
+command -v liggghts >/dev/null && has_peer=1
+wants() { case " $only " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
+load1() { cut -d' ' -f1 /proc/loadavg; }
+# get KEY < result line: the value of KEY=value
+get() { tr ' ' '\n' | sed -n "s/^$1=//p" | head -1; }
+# stats: numbers on stdin -> "median (rounds: a b c)"
+stats() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) { print "-"; exit }
+  printf "%.3g (rounds:", v[int((NR + 1) / 2)]; for (i = 1; i <= NR; i++) printf " %.3g", v[i]; print ")" }'; }
+median() { sort -g | awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)] }'; }
+verdict() {  # verdict VALUE OP TARGET: met / MISSED (--quick: no verdict, only the comparison)
+  awk -v v="$1" -v op="$2" -v t="$3" -v q="$quick" 'BEGIN { if (v == "") { print "no value"; exit }
+    ok = (op == ">=" ? v >= t : op == "<=" ? v <= t : v < t)
+    print (q == 1 ? "(--quick, no verdict: " (ok ? "above" : "below") " it)" : ok ? "met" : "MISSED") }'
+}
+block_begin() { echo; echo "== $1 (load1 before: $(load1))"; }
+block_end() { echo "   (load1 after: $(load1))"; }
+summary_line() {  # summary_line NAME VALUE OP TARGET TEXT
+  echo "$1: $5  target $3 $4: $(verdict "$2" "$3" "$4")" >> "$work/summary.txt"
+  echo "   => $5  target $3 $4: $(verdict "$2" "$3" "$4")"
+}
+# probe_run LABEL ARGS...: one timed probe run, its result line appended to LABEL.txt
+probe_run() {
+  local label="$1"; shift
+  "$probe" --cache-dir "$cache_dir" "$@" | tee -a "$work/$label.txt" | sed 's/^/   /'
+}
+# liggghts_run LABEL ARGS...: one LIGGGHTS run (run_liggghts.sh), its result line in LABEL.txt
+liggghts_run() {
+  local label="$1"; shift
+  "${here}/peers/run_liggghts.sh" --reps 1 "$@" | tee -a "$work/$label.txt" | sed 's/^/   /'
+}
+# ratio_per_round A B [KEY]: A's KEY (particle-steps per wall second) over B's, line by line
+# (the same round); KEY particle_steps_per_cpu_s: per CPU second, which load disturbs less
+ratio_per_round() {
+  paste -d'\n' "$work/$1.txt" "$work/$2.txt" | awk -v key="${3:-particle_steps_per_s}" '
+    { p = 0; for (i = 1; i <= NF; i++) { split($i, kv, "="); if (kv[1] == key) p = kv[2] } }
+    NR % 2 == 1 { a = p } NR % 2 == 0 && p > 0 { print a / p }'
+}
+# cpu_ratio A B: the per-CPU-second ratio's median and rounds, for the => lines
+cpu_ratio() { echo "per CPU second $(ratio_per_round "$1" "$2" particle_steps_per_cpu_s | stats)"; }
+: > "$work/summary.txt"
+
+# ---- the machine
+echo "sievelab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- . 2>/dev/null || echo ' (with local changes)')"
+cpu_field() { grep -m1 "^$1" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'; }
+echo "machine: $(cpu_field 'model name') (family $(cpu_field 'cpu family'), model $(cpu_field 'model\s')), $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo)"
+echo "mode: $([ "$quick" = 1 ] && echo "--quick (tiny windows: the tool runs; the figures are not the targets' measure)" || echo full), ${rounds} round(s); LIGGGHTS: $([ "$has_peer" = 1 ] && echo "$(command -v liggghts)" || echo 'not installed: blocks 2 and 3 skipped')"
+# the probe settles (once, cached) the beds the blocks use, and reports the hot loops' clone
+"$probe" --cache-dir "$cache_dir" --mesh floor --reps 0 >/dev/null
+cpu_path=$("$probe" --cache-dir "$cache_dir" --mesh floor --timed-s 0.0001 | get cpu_path)
+echo "sievelab hot loops (cpu_path): ${cpu_path}; settled beds: ${cache_dir}; result lines: ${work}"
+
+# ---- 1: real-time factor of `sievelab run default` (the stepping; the bed from the cache)
+if wants 1; then
+  block_begin "1 rtf: sievelab run default --set time.duration_s=${rtf_s}, threads 2 and 1"
+  "$app" run default --threads 2 --set time.duration_s=0.001 --out "$work/rtf.warm" --force -q  # fills the bed cache
+  : > "$work/rtf.1.txt"; : > "$work/rtf.2.txt"
+  for r in $(seq 1 "$rounds"); do
+    for t in 2 1; do
+      out="$work/rtf.$t.$r"
+      "$app" run default --threads "$t" --set time.duration_s="$rtf_s" --out "$out" --force -q
+      read -r rtf cached < <(python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))
+print("%.4f" % s["real_time_factor"], s.get("bed_from_cache"))' "$out/summary.json")
+      echo "   round $r threads $t: real_time_factor=$rtf bed_from_cache=$cached load1=$(load1)"
+      echo "$rtf" >> "$work/rtf.$t.txt"
+    done
   done
+  echo "   1 thread: $(stats < "$work/rtf.1.txt")"
+  summary_line "1 rtf" "$(median < "$work/rtf.2.txt")" ">=" 1.0 \
+    "default woven scene, 2 threads, dt 1e-5 s, real-time factor $(stats < "$work/rtf.2.txt")"
+  block_end
 fi
 
-# the table
-awk -v machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores" "$awk_get"'
-  { peer[NR] = get($0, "peer"); line[NR] = $0
-    if (peer[NR] == "liggghts" && get($0, "ranks") == 1) { ref = get($0, "particle_steps_per_s"); refc = get($0, "particle_steps_per_cpu_s") } }
-  END {
-    printf "machine: %s; load1 at the end %s; sievelab hot loops: %s\n", machine, get(line[NR], "load1"), get(line[NR], "cpu_path")
-    # ratio: particle-steps per wall second against LIGGGHTS on one rank; ratio_cpu: per CPU
-    # second of the timed run (all threads), which a loaded machine disturbs less
-    printf "%-9s %-6s %4s %7s %8s %10s %8s %6s %10s %9s %9s %7s %8s\n", "code", "scene", "thr", "n", "wall_s",
-           "p-steps/s", "RTF", "ratio", "p-st/cpu-s", "ratio_cpu", "height_m", "contact", "RSS_KiB"
-    for (r = 1; r <= NR; r++) {
-      l = line[r]; th = get(l, "threads"); if (th == "") th = get(l, "ranks")
-      ps = get(l, "particle_steps_per_s"); ratio = (ref > 0 ? sprintf("%.2f", ps / ref) : "-")
-      pc = get(l, "particle_steps_per_cpu_s"); ratioc = (refc > 0 && pc > 0 ? sprintf("%.2f", pc / refc) : "-")
-      rss = get(l, "time_v_max_rss_kib"); if (rss == "") rss = "-"
-      printf "%-9s %-6s %4s %7s %8s %10s %8s %6s %10s %9s %9s %7s %8s\n", peer[r], get(l, "scene"), th, get(l, "n"),
-             get(l, "wall_s"), ps, get(l, "realtime_factor"), ratio, pc, ratioc, get(l, "mean_height_m"),
-             get(l, "contacts_per_particle"), rss
-    }
-    printf "(medians of the runs by wall time: %s)\n", get(line[NR], "stat")
-  }' "$results"
-printf "%b" "$round_ratios"
-echo "# result lines: $results" >&2
+# ---- 2: vibrated floor, one thread, against LIGGGHTS on both beds
+if wants 2 && [ "$has_peer" = 1 ]; then
+  block_begin "2 floor: 844 spheres, 1 thread, ${floor_s} s at dt 1e-5 s, against LIGGGHTS 3.8 (1 rank)"
+  # sievelab's settled bed (the probe's cached one) as a LIGGGHTS read_data file
+  "$probe" --cache-dir "$cache_dir" --mesh floor --write-bed "$work/sievelab-bed.txt" --reps 0
+  $make_scene from-sievelab --bed "$work/sievelab-bed.txt" --out "$work/sievelab-bed.data" >/dev/null
+  for f in lig.lbed sl.lbed lig.sbed sl.sbed; do : > "$work/floor.$f.txt"; done
+  for r in $(seq 1 "$rounds"); do
+    echo "   round $r, LIGGGHTS' bed (settled by LIGGGHTS, seed $r), then sievelab on it:"
+    liggghts_run floor.lig.lbed --seed "$r" --timed-s "$floor_s" --work "$work/floor.lig.$r"
+    probe_run floor.sl.lbed --mesh floor --threads 1 --timed-s "$floor_s" --dump "$work/floor.lig.$r/settled.1.dump"
+    echo "   round $r, sievelab's bed (settled by sievelab), LIGGGHTS then sievelab:"
+    liggghts_run floor.lig.sbed --bed "$work/sievelab-bed.data" --timed-s "$floor_s" --work "$work/floor.sbed.$r"
+    probe_run floor.sl.sbed --mesh floor --threads 1 --timed-s "$floor_s"
+  done
+  for bed in lbed sbed; do
+    name=$([ $bed = lbed ] && echo "LIGGGHTS' settled bed" || echo "sievelab's settled bed")
+    ratio_per_round floor.sl.$bed floor.lig.$bed > "$work/floor.ratio.$bed.txt"
+    summary_line "2 floor ($name)" "$(median < "$work/floor.ratio.$bed.txt")" ">=" 2.0 \
+      "floor, 1 thread, ${name}: sievelab / LIGGGHTS particle-steps/s $(stats < "$work/floor.ratio.$bed.txt"); $(cpu_ratio floor.sl.$bed floor.lig.$bed)"
+  done
+  block_end
+elif wants 2; then
+  echo "2 floor: skipped (no liggghts)" >> "$work/summary.txt"
+fi
+
+# ---- 3: plate sieve, one thread, against LIGGGHTS with the plate as an STL mesh
+if wants 3 && [ "$has_peer" = 1 ]; then
+  block_begin "3 plate: 844 spheres, 1 thread, ${plate_s} s at dt 1e-5 s, LIGGGHTS with the plate STL"
+  : > "$work/plate.lig.txt"; : > "$work/plate.sl.txt"
+  for r in $(seq 1 "$rounds"); do
+    echo "   round $r (the bed settled by LIGGGHTS on the closed shutter, seed $r):"
+    liggghts_run plate.lig --scene plate --seed "$r" --timed-s "$plate_s" --work "$work/plate.lig.$r"
+    probe_run plate.sl --mesh plate --threads 1 --timed-s "$plate_s" --dump "$work/plate.lig.$r/settled.1.dump"
+  done
+  ratio_per_round plate.sl plate.lig > "$work/plate.ratio.txt"
+  summary_line "3 plate" "$(median < "$work/plate.ratio.txt")" ">=" 50 \
+    "plate sieve, 1 thread: sievelab / LIGGGHTS particle-steps/s $(stats < "$work/plate.ratio.txt"); $(cpu_ratio plate.sl plate.lig)"
+  block_end
+elif wants 3; then
+  echo "3 plate: skipped (no liggghts)" >> "$work/summary.txt"
+fi
+
+# ---- 4: 84,400 against 844 per particle-step, one cycle after 300 warm-up steps
+if wants 4; then
+  block_begin "4 scale: floor, ${scan_s} s (one cycle: ${cycle_s} s) after 0.003 s, 844 and 84,400 spheres"
+  [ -f "$cache_dir/settled-bed-x100.txt" ] || echo "   (settling the 84,400 bed once into $cache_dir: minutes)"
+  "$probe" --cache-dir "$cache_dir" --mesh floor --scale 100 --threads 2 --reps 0
+  for t in 1 2; do : > "$work/scale.1.$t.txt"; : > "$work/scale.100.$t.txt"; done
+  for r in $(seq 1 "$rounds"); do
+    for t in 1 2; do
+      for k in 1 100; do
+        probe_run "scale.$k.$t" --mesh floor --scale "$k" --threads "$t" --warmup-s 0.003 --timed-s "$scan_s"
+      done
+    done
+  done
+  for t in 1 2; do
+    # cost per particle-step = 1 / particle-steps per second; the ratio is 844's rate over 84,400's
+    ratio_per_round "scale.1.$t" "scale.100.$t" > "$work/scale.ratio.$t.txt"
+    summary_line "4 scale ($t thread)" "$(median < "$work/scale.ratio.$t.txt")" "<=" 1.3 \
+      "84,400 spheres, ${t} thread(s): cost per particle-step against 844's $(stats < "$work/scale.ratio.$t.txt"); $(cpu_ratio "scale.1.$t" "scale.100.$t")"
+  done
+  block_end
+fi
+
+# ---- 5: peak RSS
+rss_of() { awk -F': ' '/Maximum resident set size/ { print $2 }' "$1"; }
+timed_rss() {  # timed_rss LABEL CMD...: peak RSS (KiB) of CMD into LABEL.rss
+  local label="$1"; shift
+  /usr/bin/time -v -o "$work/$label.time" "$@" > "$work/$label.log" 2>&1 || { echo "   $label failed: $work/$label.log" >&2; tail -5 "$work/$label.log" >&2; return 1; }
+  rss_of "$work/$label.time" > "$work/$label.rss"
+  printf "   %-44s peak RSS %8s KiB (%.1f MB)\n" "$label" "$(cat "$work/$label.rss")" "$(awk '{ print $1 / 1024 }' "$work/$label.rss")"
+}
+if wants 5; then
+  block_begin "5 memory: peak RSS (/usr/bin/time -v), the runs on 2 threads"
+  dur=(); [ -n "$run_s" ] && dur=(--set time.duration_s="$run_s")
+  echo "   sievelab run default${run_s:+ --set time.duration_s=$run_s} (the bed from the cache):"
+  timed_rss "run default" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.run" --force -q
+  timed_rss "run default --frames" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.frames" --force -q \
+    --frames "$work/mem.frames/frames"
+  timed_rss "check default" "$app" check default
+  # the same woven scene from a settled bed given as [[particle]] tables, at 844 and 84,400
+  # (the 84,400 bed is settled once by the probe: Simulation::settle at that size takes hours)
+  for k in 1 100; do
+    n=$((844 * k))
+    "$probe" --cache-dir "$cache_dir" --mesh woven --scale "$k" --write-bed "$work/woven-bed-x$k.txt" --reps 0
+    $make_scene bed-to-toml --bed "$work/woven-bed-x$k.txt" --out "$work/woven-x$k.toml" >/dev/null
+    # the column 0.2 sqrt(K) m wide, widened by the settled bed's overlap with its wall (~0.01 mm)
+    d=$(awk -v k="$k" 'BEGIN { m = 0.1 * sqrt(k) } { r = sqrt($1 * $1 + $2 * $2) + $10 / 2; if (r > m) m = r }
+                       END { printf "%.9g", 2 * m + 1e-9 }' "$work/woven-bed-x$k.txt")
+    timed_rss "run of the woven bed, $n spheres" "$app" run "$work/woven-x$k.toml" --threads 2 \
+      --set column.diameter_m="$d" --set time.duration_s="$big_run_s" --out "$work/mem.x$k" --force -q
+  done
+  big=$(cat "$work/run of the woven bed, 84400 spheres.rss") small=$(cat "$work/run of the woven bed, 844 spheres.rss")
+  per=$(awk -v a="$big" -v b="$small" 'BEGIN { printf "%.3f", (a - b) / (84400 - 844) }')
+  summary_line "5 memory (84,400)" "$(awk -v a="$big" 'BEGIN { print a / 1024 }')" "<" 150 \
+    "run at 84,400 spheres: $(awk -v a="$big" 'BEGIN { printf "%.1f", a / 1024 }') MB peak RSS (MB)"
+  summary_line "5 memory (per particle)" "$per" "<" 1 \
+    "increment from 844 to 84,400: ${per} KiB per particle (KiB)"
+  echo "5 memory: run default $(cat "$work/run default.rss") KiB, with frames $(cat "$work/run default --frames.rss") KiB, check $(cat "$work/check default.rss") KiB" >> "$work/summary.txt"
+  block_end
+fi
+
+echo
+echo "== summary ($(date -u '+%H:%M UTC'), load1 $(load1)$([ "$quick" = 1 ] && echo ', --quick: not a measure of the targets'))"
+sed 's/^/   /' "$work/summary.txt"

@@ -10,6 +10,8 @@ One generator serves both peers so that they start from the same particles:
   make_scene.py info   --scale K                              # column radius, counts, box
   make_scene.py lammps-law                                    # LAMMPS args matching LIGGGHTS
   make_scene.py dump-to-toml --dump settled.1.dump --out bed.toml  # [[particle]] for sievelab
+  make_scene.py from-sievelab --bed settled-bed-x1.txt --out bed.data  # sievelab's settled bed, read_data
+  make_scene.py bed-to-toml --bed woven-bed-x100.txt --out bed.toml    # the same as [[particle]] tables
 
 The scene is DESIGN.md's: 563 x 10.5 mm + 281 x 7 mm glass spheres (2550 kg/m3) in a
 cylinder of diameter 0.20 m. --scale K multiplies both counts by K and the column's area by
@@ -273,10 +275,45 @@ def dump_to_toml(dump_path, out_path):
     return len(rows)
 
 
+def read_sievelab_bed(path):
+    """sievelab_step_probe --write-bed: one particle a line, 'x y z vx vy vz wx wy wz d' (SI)."""
+    with open(path) as f:
+        return [ln.split() for ln in f if ln.strip()]
+
+
+def write_sievelab_data(path, scale, rows):
+    """sievelab's settled bed as a read_data file of the peer decks (types as write_data's),
+    with its velocities (atom style granular: 'id vx vy vz wx wy wz'), so LIGGGHTS vibrates
+    the bed sievelab settled."""
+    xlo, xhi, ylo, yhi, zlo, zhi = box_bounds(scale)
+    with open(path, "w") as out:
+        out.write(f"sievelab-settled bench bed: {len(rows)} glass spheres, scale {scale}\n\n")
+        out.write(f"{len(rows)} atoms\n2 atom types\n\n")
+        out.write(f"{xlo:.6f} {xhi:.6f} xlo xhi\n{ylo:.6f} {yhi:.6f} ylo yhi\n{zlo:.6f} {zhi:.6f} zlo zhi\n\n")
+        out.write("Atoms\n\n")
+        for i, r in enumerate(rows, start=1):
+            out.write(f"{i} 1 {r[9]} {DENSITY_KGPM3:.1f} {r[0]} {r[1]} {r[2]}\n")
+        out.write("\nVelocities\n\n")
+        for i, r in enumerate(rows, start=1):
+            out.write(f"{i} {' '.join(r[3:9])}\n")
+    return len(rows)
+
+
+def sievelab_bed_to_toml(path, rows):
+    """sievelab's bed as [[particle]] tables (DESIGN.md), for a `sievelab run` of that bed."""
+    with open(path, "w") as out:
+        out.write(f"# {len(rows)} particles settled by sievelab_step_probe\n")
+        for r in rows:
+            out.write(f"[[particle]]\nposition_m = [{r[0]}, {r[1]}, {r[2]}]\n"
+                      f"velocity_mps = [{r[3]}, {r[4]}, {r[5]}]\n"
+                      f"angular_velocity_rps = [{r[6]}, {r[7]}, {r[8]}]\ndiameter_m = {r[9]}\n")
+    return len(rows)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("what", choices=["bed", "floor", "column", "plate", "info", "lammps-law",
-                                     "dump-to-toml"])
+                                     "dump-to-toml", "from-sievelab", "bed-to-toml"])
     ap.add_argument("--scale", type=int, default=1, help="particle-count multiplier K (column area x K)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--radius-m", type=float, default=None, help="column radius (default: from --scale)")
@@ -286,6 +323,7 @@ def main():
     ap.add_argument("--rows", type=int, default=1, help="column: rows of facets along z")
     ap.add_argument("--tiles", type=int, default=2, help="floor: squares per side")
     ap.add_argument("--dump", default=None, help="dump-to-toml: the peer's settled.N.dump")
+    ap.add_argument("--bed", default=None, help="from-sievelab, bed-to-toml: sievelab_step_probe --write-bed file")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     radius_m = a.radius_m if a.radius_m is not None else column_radius_m(a.scale)
@@ -301,6 +339,12 @@ def main():
         ap.error("--out is required")
     if a.what == "dump-to-toml":
         print(f"dump-to-toml: {dump_to_toml(a.dump, a.out)} particles -> {a.out}")
+        return
+    if a.what == "from-sievelab":
+        print(f"from-sievelab: {write_sievelab_data(a.out, a.scale, read_sievelab_bed(a.bed))} particles -> {a.out}")
+        return
+    if a.what == "bed-to-toml":
+        print(f"bed-to-toml: {sievelab_bed_to_toml(a.out, read_sievelab_bed(a.bed))} particles -> {a.out}")
         return
     if a.what == "bed":
         bed = random_bed(a.scale, a.seed, a.z_floor_m)

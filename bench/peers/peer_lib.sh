@@ -9,7 +9,7 @@ MAKE_SCENE="python3 ${PEERS_DIR}/make_scene.py"
 scene=floor ranks=1 scale=1 reps=1 timed_s=0.2 dt_s=1e-5 column=static seed=1
 frequency_hz=28 amplitude_m=1.5e-3
 settle_min_s=0.3 settle_chunk_s=0.05 settle_max_s=1.0 settle_ke_j=1e-9
-work="" keep=0
+work="" keep=0 bed_data=""
 
 peer_usage() {
   cat <<EOF
@@ -24,6 +24,8 @@ usage: $(basename "$0") [options]
   --seed S              seed of the random initial bed                                  [1]
   --settle-min-s S      settling: at least S, then 0.05 s chunks until KE/particle < ${settle_ke_j} J,
   --settle-max-s S      at most S                                                       [0.3, 1.0]
+  --bed DATA            vibrate this read_data bed as it is (no settling; e.g. sievelab's bed
+                        from make_scene.py from-sievelab) instead of settling a random one
   --work DIR            keep decks' inputs and logs in DIR (default: a temporary dir, removed)
 EOF
 }
@@ -41,6 +43,7 @@ peer_parse_args() {
       --seed) seed="$2"; shift 2 ;;
       --settle-min-s) settle_min_s="$2"; shift 2 ;;
       --settle-max-s) settle_max_s="$2"; shift 2 ;;
+      --bed) bed_data="$(realpath "$2")"; shift 2 ;;
       --work) work="$2"; keep=1; shift 2 ;;
       -h|--help) peer_usage; exit 0 ;;
       *) echo "$(basename "$0"): unknown option '$1'" >&2; peer_usage >&2; exit 2 ;;
@@ -54,6 +57,8 @@ peer_parse_args() {
   steps_of() { awk -v s="$1" -v dt="$dt_s" 'BEGIN { printf "%d", s / dt + 0.5 }'; }
   timed_steps=$(steps_of "$timed_s")
   settle_min_steps=$(steps_of "$settle_min_s")
+  # a given bed is already at rest: settle.in runs 0 steps and stops at its first check
+  if [ -n "$bed_data" ]; then settle_min_steps=0 settle_ke_j=1e300; fi
   settle_chunk_steps=$(steps_of "$settle_chunk_s")
   settle_max_chunks=$(awk -v a="$settle_min_s" -v b="$settle_max_s" -v c="$settle_chunk_s" \
     'BEGIN { n = int((b - a) / c + 0.5); print (n < 1 ? 1 : n) }')

@@ -7,6 +7,7 @@
 #   bench/peers/run_liggghts.sh --ranks 2 --reps 3
 #   bench/peers/run_liggghts.sh --scene plate --timed-s 0.02
 #   bench/peers/run_liggghts.sh --scale 10 --column moving
+#   bench/peers/run_liggghts.sh --bed sievelab-bed.data  # sievelab's settled bed, not settled again
 # (Debian's LIGGGHTS 3.8 crashes with "-screen none": screen output goes to LOG.screen.)
 set -euo pipefail
 source "$(dirname "$0")/peer_lib.sh"
@@ -36,8 +37,12 @@ results="$work/results.txt"
 : > "$results"
 for rep in $(seq 1 "$reps"); do
   # each run its own bed (seed + rep - 1): independent repetitions
-  ${MAKE_SCENE} bed --scale "$scale" --seed $((seed + rep - 1)) --z-floor-m "$z_bed_m" \
-    --out "$work/bed.data" >/dev/null
+  if [ -n "$bed_data" ]; then
+    cp "$bed_data" "$work/bed.data"
+  else
+    ${MAKE_SCENE} bed --scale "$scale" --seed $((seed + rep - 1)) --z-floor-m "$z_bed_m" \
+      --out "$work/bed.data" >/dev/null
+  fi
   log="$work/log.${scene}.${rep}"
   ( cd "$work" && peer_launch liggghts -in "$deck" -log "$log" \
       "${common_vars[@]}" -var deck_dir "${PEERS_DIR}/liggghts" \
