@@ -60,19 +60,20 @@ wants() { case " $only " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 load1() { cut -d' ' -f1 /proc/loadavg; }
 # get KEY < result line: the value of KEY=value
 get() { tr ' ' '\n' | sed -n "s/^$1=//p" | head -1; }
-# stats: numbers on stdin -> "median (rounds: a b c)"
-stats() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) { print "-"; exit }
-  printf "%.3g (rounds:", v[int((NR + 1) / 2)]; for (i = 1; i <= NR; i++) printf " %.3g", v[i]; print ")" }'; }
+# stats: numbers on stdin, one per round -> "median (rounds: a b c)", the rounds in their order
+stats() { awk '{ v[NR] = $1; s[NR] = $1 } END { if (NR == 0) { print "-"; exit }
+  for (i = 1; i <= NR; i++) for (j = i + 1; j <= NR; j++) if (s[j] < s[i]) { t = s[i]; s[i] = s[j]; s[j] = t }
+  printf "%.3g (rounds:", s[int((NR + 1) / 2)]; for (i = 1; i <= NR; i++) printf " %.3g", v[i]; print ")" }'; }
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)] }'; }
 verdict() {  # verdict VALUE OP TARGET: met / MISSED (--quick: no verdict, only the comparison)
   awk -v v="$1" -v op="$2" -v t="$3" -v q="$quick" 'BEGIN { if (v == "") { print "no value"; exit }
     ok = (op == ">=" ? v >= t : op == "<=" ? v <= t : v < t)
-    print (q == 1 ? "(--quick, no verdict: " (ok ? "above" : "below") " it)" : ok ? "met" : "MISSED") }'
+    print (q == 1 ? "no verdict in --quick (it would read " (ok ? "met" : "MISSED") ")" : ok ? "met" : "MISSED") }'
 }
 block_begin() { echo; echo "== $1 (load1 before: $(load1))"; }
 block_end() { echo "   (load1 after: $(load1))"; }
-summary_line() {  # summary_line NAME VALUE OP TARGET TEXT
-  echo "$1: $5  target $3 $4: $(verdict "$2" "$3" "$4")" >> "$work/summary.txt"
+summary_line() {  # summary_line BLOCK VALUE OP TARGET TEXT
+  echo "$1  $5  target $3 $4: $(verdict "$2" "$3" "$4")" >> "$work/summary.txt"
   echo "   => $5  target $3 $4: $(verdict "$2" "$3" "$4")"
 }
 # probe_run LABEL ARGS...: one timed probe run, its result line appended to LABEL.txt
@@ -83,7 +84,7 @@ probe_run() {
 # liggghts_run LABEL ARGS...: one LIGGGHTS run (run_liggghts.sh), its result line in LABEL.txt
 liggghts_run() {
   local label="$1"; shift
-  "${here}/peers/run_liggghts.sh" --reps 1 "$@" | tee -a "$work/$label.txt" | sed 's/^/   /'
+  "${here}/peers/run_liggghts.sh" --reps 1 "$@" 2> >(grep -v ' triangles -> ' >&2) | tee -a "$work/$label.txt" | sed 's/^/   /'
 }
 # ratio_per_round A B [KEY]: A's KEY (particle-steps per wall second) over B's, line by line
 # (the same round); KEY particle_steps_per_cpu_s: per CPU second, which load disturbs less
@@ -97,7 +98,7 @@ cpu_ratio() { echo "per CPU second $(ratio_per_round "$1" "$2" particle_steps_pe
 : > "$work/summary.txt"
 
 # ---- the machine
-echo "sievelab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- . 2>/dev/null || echo ' (with local changes)')"
+echo "sievelab bench, $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- :/ 2>/dev/null || echo ' (with local changes)')"
 cpu_field() { grep -m1 "^$1" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'; }
 echo "machine: $(cpu_field 'model name') (family $(cpu_field 'cpu family'), model $(cpu_field 'model\s')), $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo)"
 echo "mode: $([ "$quick" = 1 ] && echo "--quick (tiny windows: the tool runs; the figures are not the targets' measure)" || echo full), ${rounds} round(s); LIGGGHTS: $([ "$has_peer" = 1 ] && echo "$(command -v liggghts)" || echo 'not installed: blocks 2 and 3 skipped')"
@@ -122,7 +123,7 @@ print("%.4f" % s["real_time_factor"], s.get("bed_from_cache"))' "$out/summary.js
     done
   done
   echo "   1 thread: $(stats < "$work/rtf.1.txt")"
-  summary_line "1 rtf" "$(median < "$work/rtf.2.txt")" ">=" 1.0 \
+  summary_line 1 "$(median < "$work/rtf.2.txt")" ">=" 1.0 \
     "default woven scene, 2 threads, dt 1e-5 s, real-time factor $(stats < "$work/rtf.2.txt")"
   block_end
 fi
@@ -145,12 +146,12 @@ if wants 2 && [ "$has_peer" = 1 ]; then
   for bed in lbed sbed; do
     name=$([ $bed = lbed ] && echo "LIGGGHTS' settled bed" || echo "sievelab's settled bed")
     ratio_per_round floor.sl.$bed floor.lig.$bed > "$work/floor.ratio.$bed.txt"
-    summary_line "2 floor ($name)" "$(median < "$work/floor.ratio.$bed.txt")" ">=" 2.0 \
+    summary_line 2 "$(median < "$work/floor.ratio.$bed.txt")" ">=" 2.0 \
       "floor, 1 thread, ${name}: sievelab / LIGGGHTS particle-steps/s $(stats < "$work/floor.ratio.$bed.txt"); $(cpu_ratio floor.sl.$bed floor.lig.$bed)"
   done
   block_end
 elif wants 2; then
-  echo "2 floor: skipped (no liggghts)" >> "$work/summary.txt"
+  echo "2  floor: skipped (no liggghts)" >> "$work/summary.txt"
 fi
 
 # ---- 3: plate sieve, one thread, against LIGGGHTS with the plate as an STL mesh
@@ -163,11 +164,11 @@ if wants 3 && [ "$has_peer" = 1 ]; then
     probe_run plate.sl --mesh plate --threads 1 --timed-s "$plate_s" --dump "$work/plate.lig.$r/settled.1.dump"
   done
   ratio_per_round plate.sl plate.lig > "$work/plate.ratio.txt"
-  summary_line "3 plate" "$(median < "$work/plate.ratio.txt")" ">=" 50 \
+  summary_line 3 "$(median < "$work/plate.ratio.txt")" ">=" 50 \
     "plate sieve, 1 thread: sievelab / LIGGGHTS particle-steps/s $(stats < "$work/plate.ratio.txt"); $(cpu_ratio plate.sl plate.lig)"
   block_end
 elif wants 3; then
-  echo "3 plate: skipped (no liggghts)" >> "$work/summary.txt"
+  echo "3  plate: skipped (no liggghts)" >> "$work/summary.txt"
 fi
 
 # ---- 4: 84,400 against 844 per particle-step, one cycle after 300 warm-up steps
@@ -186,7 +187,7 @@ if wants 4; then
   for t in 1 2; do
     # cost per particle-step = 1 / particle-steps per second; the ratio is 844's rate over 84,400's
     ratio_per_round "scale.1.$t" "scale.100.$t" > "$work/scale.ratio.$t.txt"
-    summary_line "4 scale ($t thread)" "$(median < "$work/scale.ratio.$t.txt")" "<=" 1.3 \
+    summary_line 4 "$(median < "$work/scale.ratio.$t.txt")" "<=" 1.3 \
       "84,400 spheres, ${t} thread(s): cost per particle-step against 844's $(stats < "$work/scale.ratio.$t.txt"); $(cpu_ratio "scale.1.$t" "scale.100.$t")"
   done
   block_end
@@ -194,20 +195,21 @@ fi
 
 # ---- 5: peak RSS
 rss_of() { awk -F': ' '/Maximum resident set size/ { print $2 }' "$1"; }
-timed_rss() {  # timed_rss LABEL CMD...: peak RSS (KiB) of CMD into LABEL.rss
-  local label="$1"; shift
-  /usr/bin/time -v -o "$work/$label.time" "$@" > "$work/$label.log" 2>&1 || { echo "   $label failed: $work/$label.log" >&2; tail -5 "$work/$label.log" >&2; return 1; }
-  rss_of "$work/$label.time" > "$work/$label.rss"
-  printf "   %-44s peak RSS %8s KiB (%.1f MB)\n" "$label" "$(cat "$work/$label.rss")" "$(awk '{ print $1 / 1024 }' "$work/$label.rss")"
+timed_rss() {  # timed_rss KEY LABEL CMD...: peak RSS (KiB) of CMD into mem.KEY.rss
+  local key="mem.$1" label="$2"; shift 2
+  /usr/bin/time -v -o "$work/$key.time" "$@" > "$work/$key.log" 2>&1 ||
+    { echo "   $label failed: $work/$key.log" >&2; tail -5 "$work/$key.log" >&2; return 1; }
+  rss_of "$work/$key.time" > "$work/$key.rss"
+  printf "   %-44s peak RSS %8s KiB (%.1f MB)\n" "$label" "$(cat "$work/$key.rss")" "$(awk '{ print $1 * 1024 / 1e6 }' "$work/$key.rss")"
 }
 if wants 5; then
   block_begin "5 memory: peak RSS (/usr/bin/time -v), the runs on 2 threads"
   dur=(); [ -n "$run_s" ] && dur=(--set time.duration_s="$run_s")
   echo "   sievelab run default${run_s:+ --set time.duration_s=$run_s} (the bed from the cache):"
-  timed_rss "run default" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.run" --force -q
-  timed_rss "run default --frames" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.frames" --force -q \
-    --frames "$work/mem.frames/frames"
-  timed_rss "check default" "$app" check default
+  timed_rss run "run default" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.run.out" --force -q
+  timed_rss frames "run default --frames" "$app" run default --threads 2 "${dur[@]}" --out "$work/mem.frames.out" --force -q \
+    --frames "$work/mem.frames.out/frames"
+  timed_rss check "check default" "$app" check default
   # the same woven scene from a settled bed given as [[particle]] tables, at 844 and 84,400
   # (the 84,400 bed is settled once by the probe: Simulation::settle at that size takes hours)
   for k in 1 100; do
@@ -217,16 +219,17 @@ if wants 5; then
     # the column 0.2 sqrt(K) m wide, widened by the settled bed's overlap with its wall (~0.01 mm)
     d=$(awk -v k="$k" 'BEGIN { m = 0.1 * sqrt(k) } { r = sqrt($1 * $1 + $2 * $2) + $10 / 2; if (r > m) m = r }
                        END { printf "%.9g", 2 * m + 1e-9 }' "$work/woven-bed-x$k.txt")
-    timed_rss "run of the woven bed, $n spheres" "$app" run "$work/woven-x$k.toml" --threads 2 \
-      --set column.diameter_m="$d" --set time.duration_s="$big_run_s" --out "$work/mem.x$k" --force -q
+    timed_rss "x$k" "run of the woven bed, $n spheres" "$app" run "$work/woven-x$k.toml" --threads 2 \
+      --set column.diameter_m="$d" --set time.duration_s="$big_run_s" --out "$work/mem.x$k.out" --force -q
   done
-  big=$(cat "$work/run of the woven bed, 84400 spheres.rss") small=$(cat "$work/run of the woven bed, 844 spheres.rss")
+  big=$(cat "$work/mem.x100.rss") small=$(cat "$work/mem.x1.rss")
   per=$(awk -v a="$big" -v b="$small" 'BEGIN { printf "%.3f", (a - b) / (84400 - 844) }')
-  summary_line "5 memory (84,400)" "$(awk -v a="$big" 'BEGIN { print a / 1024 }')" "<" 150 \
-    "run at 84,400 spheres: $(awk -v a="$big" 'BEGIN { printf "%.1f", a / 1024 }') MB peak RSS (MB)"
-  summary_line "5 memory (per particle)" "$per" "<" 1 \
-    "increment from 844 to 84,400: ${per} KiB per particle (KiB)"
-  echo "5 memory: run default $(cat "$work/run default.rss") KiB, with frames $(cat "$work/run default --frames.rss") KiB, check $(cat "$work/check default.rss") KiB" >> "$work/summary.txt"
+  # MB = 10^6 bytes (/usr/bin/time reports KiB)
+  summary_line 5 "$(awk -v a="$big" 'BEGIN { print a * 1024 / 1e6 }')" "<" 150 \
+    "run at 84,400 spheres: peak RSS $(awk -v a="$big" 'BEGIN { printf "%.1f MB (%.1f MiB)", a * 1024 / 1e6, a / 1024 }')"
+  summary_line 5 "$per" "<" 1 \
+    "increment from 844 to 84,400: ${per} KiB per particle"
+  echo "5  peak RSS: run default $(cat "$work/mem.run.rss") KiB, with frames $(cat "$work/mem.frames.rss") KiB, check $(cat "$work/mem.check.rss") KiB, the woven bed's run at 844 ${small} KiB, at 84,400 ${big} KiB" >> "$work/summary.txt"
   block_end
 fi
 
