@@ -104,16 +104,20 @@ def _overlaps(grid, placed, ci, cj, ck, x, y, z, r):
     return False
 
 
+def write_data_header(out, title, count, scale):
+    """The read_data header up to the Atoms section: counts, two atom types, the box."""
+    xlo, xhi, ylo, yhi, zlo, zhi = box_bounds(scale)
+    out.write(f"{title}\n\n{count} atoms\n2 atom types\n\n")
+    out.write(f"{xlo:.6f} {xhi:.6f} xlo xhi\n{ylo:.6f} {yhi:.6f} ylo yhi\n{zlo:.6f} {zhi:.6f} zlo zhi\n\n")
+    out.write("Atoms\n\n")
+
+
 def write_data(path, scale, bed):
     """LAMMPS/LIGGGHTS read_data file, atom style sphere/granular:
     'id type diameter density x y z'. Type 1 = glass; type 2 = the walls' material
     (LIGGGHTS takes wall properties per atom type, so the box declares two types)."""
-    xlo, xhi, ylo, yhi, zlo, zhi = box_bounds(scale)
     with open(path, "w") as out:
-        out.write(f"sievelab peer bench bed: {len(bed)} glass spheres, scale {scale}\n\n")
-        out.write(f"{len(bed)} atoms\n2 atom types\n\n")
-        out.write(f"{xlo:.6f} {xhi:.6f} xlo xhi\n{ylo:.6f} {yhi:.6f} ylo yhi\n{zlo:.6f} {zhi:.6f} zlo zhi\n\n")
-        out.write("Atoms\n\n")
+        write_data_header(out, f"sievelab peer bench bed: {len(bed)} glass spheres, scale {scale}", len(bed), scale)
         for i, (d, x, y, z) in enumerate(bed, start=1):
             out.write(f"{i} 1 {d:.6e} {DENSITY_KGPM3:.1f} {x:.9f} {y:.9f} {z:.9f}\n")
 
@@ -285,12 +289,8 @@ def write_sievelab_data(path, scale, rows):
     """sievelab's settled bed as a read_data file of the peer decks (types as write_data's),
     with its velocities (atom style granular: 'id vx vy vz wx wy wz'), so LIGGGHTS vibrates
     the bed sievelab settled."""
-    xlo, xhi, ylo, yhi, zlo, zhi = box_bounds(scale)
     with open(path, "w") as out:
-        out.write(f"sievelab-settled bench bed: {len(rows)} glass spheres, scale {scale}\n\n")
-        out.write(f"{len(rows)} atoms\n2 atom types\n\n")
-        out.write(f"{xlo:.6f} {xhi:.6f} xlo xhi\n{ylo:.6f} {yhi:.6f} ylo yhi\n{zlo:.6f} {zhi:.6f} zlo zhi\n\n")
-        out.write("Atoms\n\n")
+        write_data_header(out, f"sievelab-settled bench bed: {len(rows)} glass spheres, scale {scale}", len(rows), scale)
         for i, r in enumerate(rows, start=1):
             out.write(f"{i} 1 {r[9]} {DENSITY_KGPM3:.1f} {r[0]} {r[1]} {r[2]}\n")
         out.write("\nVelocities\n\n")
