@@ -222,14 +222,24 @@ if wants 5; then
     timed_rss "x$k" "run of the woven bed, $n spheres" "$app" run "$work/woven-x$k.toml" --threads 2 \
       --set column.diameter_m="$d" --set time.duration_s="$big_run_s" --out "$work/mem.x$k.out" --force -q
   done
+  # the parse of the scene file alone, and the simulator alone (the probe: the same beds, no
+  # scene file, no outputs), to split the run's peak into its parts
+  timed_rss check.x100 "check of the 84,400 [[particle]] file" "$app" check "$work/woven-x100.toml" \
+    --set column.diameter_m="$d"
+  for k in 1 100; do
+    timed_rss "probe.x$k" "sievelab_step_probe --mesh woven, $((844 * k))" "$probe" --cache-dir "$cache_dir" \
+      --mesh woven --scale "$k" --threads 2 --timed-s "$big_run_s"
+  done
   big=$(cat "$work/mem.x100.rss") small=$(cat "$work/mem.x1.rss")
   per=$(awk -v a="$big" -v b="$small" 'BEGIN { printf "%.3f", (a - b) / (84400 - 844) }')
+  per_probe=$(awk -v a="$(cat "$work/mem.probe.x100.rss")" -v b="$(cat "$work/mem.probe.x1.rss")" \
+    'BEGIN { printf "%.3f", (a - b) / (84400 - 844) }')
   # MB = 10^6 bytes (/usr/bin/time reports KiB)
   summary_line 5 "$(awk -v a="$big" 'BEGIN { print a * 1024 / 1e6 }')" "<" 150 \
     "run at 84,400 spheres: peak RSS $(awk -v a="$big" 'BEGIN { printf "%.1f MB (%.1f MiB)", a * 1024 / 1e6, a / 1024 }')"
   summary_line 5 "$per" "<" 1 \
-    "increment from 844 to 84,400: ${per} KiB per particle"
-  echo "5  peak RSS: run default $(cat "$work/mem.run.rss") KiB, with frames $(cat "$work/mem.frames.rss") KiB, check $(cat "$work/mem.check.rss") KiB, the woven bed's run at 844 ${small} KiB, at 84,400 ${big} KiB" >> "$work/summary.txt"
+    "increment from 844 to 84,400: ${per} KiB per particle (the runs; the probe's: ${per_probe})"
+  echo "5  peak RSS: run default $(cat "$work/mem.run.rss") KiB, with frames $(cat "$work/mem.frames.rss") KiB, check $(cat "$work/mem.check.rss") KiB, the woven bed's run at 844 ${small} KiB, at 84,400 ${big} KiB (check of that file alone $(cat "$work/mem.check.x100.rss") KiB; the probe at 84,400 $(cat "$work/mem.probe.x100.rss") KiB)" >> "$work/summary.txt"
   block_end
 fi
 
