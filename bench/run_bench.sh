@@ -14,8 +14,8 @@
 #   5 memory  peak RSS (/usr/bin/time -v) of `sievelab run default` with and without frames,
 #             `sievelab check default`, and runs of the same settled bed at 844 and 84,400
 #             spheres; the increment per particle     targets < 150 MB at 84,400, < 1 KiB/particle
-#   bench/run_bench.sh                      # all blocks, 3 rounds (~15 min on a quiet machine)
-#   bench/run_bench.sh --quick              # tiny timed windows, 1 round (a few minutes)
+#   bench/run_bench.sh                      # all blocks, 3 rounds (about 10 min)
+#   bench/run_bench.sh --quick              # tiny timed windows, 1 round (about 2 min)
 #   bench/run_bench.sh --only "2 3" --rounds 5
 # Needs the build with -DSIEVELAB_BUILD_BENCH=ON (--build DIR, default build/) and its targets
 # sievelab and sievelab_step_probe; LIGGGHTS (`liggghts`) for blocks 2 and 3. Settled beds of
