@@ -123,7 +123,8 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   control_.cancel_settle.store(false);
   const auto on_settle = [&](const SettleProgress& p) {
     if (control_.exit.load() || control_.cancel_settle.load()) return false;
-    if (p.steps % 16 == 0 && seconds(Clock::now() - last_publish_wall_) >= 0.1) {
+    // as often as while running, but never more than every 16 steps: a snapshot costs a copy
+    if (p.steps % 16 == 0 && seconds(Clock::now() - last_publish_wall_) >= options_.publish_interval_s) {
       status_.settle = p;
       status_.settle_wall_s = seconds(Clock::now() - settle_start);
       publish();
