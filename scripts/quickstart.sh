@@ -11,4 +11,4 @@ cmake --build build -j"$(nproc)"
 build/app/sievelab run default --out "$out" --force \
   --frames "$out/frames" --frame-every 0.02 --size 1280x720 --view oblique
 echo
-echo "sievelab: results in $out (timeseries.csv, blocking.csv, summary.json, residue.png, frames/)"
+echo "sievelab: results in $out (timeseries.csv, cycles.csv, blocking.csv, summary.json, residue.png, blocking.png, frames/)"
