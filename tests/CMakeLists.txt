@@ -11,6 +11,9 @@ function(sievelab_add_test_dir name dir)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   sievelab_target_defaults(${name})
+  if(SIEVELAB_PCH)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  endif()
   target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # runs of the executable a test starts keep their settled beds in the build tree, not in the

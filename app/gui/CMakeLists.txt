@@ -39,7 +39,7 @@ set(backend_sources ${SIEVELAB_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${SIEVELA
 # Third-party code: not held to our warning flags. The OpenGL3 backend keeps its own small
 # loader (imgui_impl_opengl3_loader.h, GL 3.x core via the GLX/EGL proc address); the renderer
 # loads its entry points through glfwGetProcAddress (render/gl_api.hpp).
-set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
+set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w" SKIP_PRECOMPILE_HEADERS ON)
 
 add_executable(sievelab-gui
   main.cpp

@@ -200,16 +200,17 @@ folder_lock)
   sc="$scenes/drop.toml"
   expect 0 "$bin" run "$sc" --out o --quiet --threads 1
   before=$(cd o && md5sum ./* | sort)
-  flock o/.sievelab.lock sleep 30 &
-  holder=$!
-  for _ in $(seq 1 100); do flock -n o/.sievelab.lock true || break; sleep 0.05; done
+  # the test's shell holds the lock itself (fd 9): nothing outlives the test to keep its
+  # output open
+  exec 9>o/.sievelab.lock
+  flock -n 9 || fail "could not take the folder's lock"
   expect 2 "$bin" run "$sc" --out o --force --threads 1; mentions err.txt "--out o: another sievelab command"
   expect 2 "$bin" run "$sc" --out o --resume --set time.duration_s=0.04; mentions err.txt "another sievelab command"
   expect 2 "$bin" sweep drop --out o --force -q; mentions err.txt "another sievelab command"
   expect 2 "$bin" export liggghts "$sc" --out o --force; mentions err.txt "another sievelab command"
   expect 2 "$bin" converge "$sc" --out o --force --dt 1e-5; mentions err.txt "another sievelab command"
   [ "$before" = "$(cd o && md5sum ./* | sort)" ] || fail "a refused command changed the held folder"
-  kill $holder; wait $holder 2>/dev/null
+  exec 9>&-
   # two runs at once into one folder: one of them is refused, the folder holds one run's files
   "$bin" run "$sc" --out two --threads 1 --quiet --set time.duration_s=2 >a.txt 2>&1 &
   first=$!
@@ -223,13 +224,12 @@ folder_lock)
   bed="$scenes/resume_bed.toml"
   expect 0 "$bin" run "$bed" --out c1 --quiet --set time.duration_s=0.01
   entry=$(ls bed-cache/*.bed) && rm "$entry"
-  flock "$entry.lock" sleep 60 &
-  holder=$!
-  for _ in $(seq 1 100); do flock -n "$entry.lock" true || break; sleep 0.05; done
+  exec 9>"$entry.lock"
+  flock -n 9 || fail "could not take the entry's lock"
   expect 0 "$bin" run "$bed" --out c2 --quiet --set time.duration_s=0.01
   mentions err.txt "another run is storing the same bed"
   [ ! -e "$entry" ] || fail "the entry was written while another run held its lock"
-  kill $holder; wait $holder 2>/dev/null
+  exec 9>&-
   ;;
 force_keeps_user_files)
   # --force removes only what a run wrote there (the folder's record, .sievelab-outputs): a
