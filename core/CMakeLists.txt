@@ -1,6 +1,8 @@
 # core: the physics. Links the standard library and Eigen only.
 add_library(sievelab_core STATIC
   contact/contact_law.cpp
+  contact/impact_probe.cpp
+  contact/resolved_step.cpp
   contact/restitution.cpp
   contact/time_step.cpp
   io/state_cycles.cpp
@@ -11,6 +13,7 @@ add_library(sievelab_core STATIC
   mesh/woven_mesh.cpp
   model/scene.cpp
   neighbor/verlet_list.cpp
+  sim/auto_step.cpp
   sim/bed.cpp
   sim/bed_bottom.cpp
   sim/cycle_blocking.cpp

@@ -61,6 +61,8 @@ int check_command(const std::string& scene, const std::vector<std::string>& sets
     return built.status;
   }
   for (const std::string& w : built.sim->warnings()) std::fprintf(stderr, "sievelab check: warning: %s\n", w.c_str());
+  if (const std::string dt = auto_time_step_text(built.sim->time_step()); !dt.empty())
+    std::fprintf(stderr, "sievelab check: %s\n", dt.c_str());
   if (print) std::fputs(scene_to_toml(loaded.scene).c_str(), stdout);
   else std::printf("%s: ok (scene \"%s\")\n", loaded.source.c_str(), loaded.scene.name.c_str());
   return kExitOk;

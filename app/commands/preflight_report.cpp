@@ -122,6 +122,21 @@ std::string stop_text(const StabilityError& e) {
   return text + ": " + e.what();
 }
 
+std::string auto_time_step_text(const TimeStepReport& ts) {
+  if (!ts.dt_auto) return {};
+  const TimeStepReport::Auto& a = ts.auto_step;
+  const auto short_number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", x);
+    return std::string(text);
+  };
+  return "time.dt_s = \"auto\" picked " + short_number(ts.dt_s) + " s: its worst impact of " + std::to_string(a.kinds) +
+         " kinds of contact (" + a.worst_kind + ") errs by " + short_number(a.restitution_error) + " in restitution, " +
+         short_number(100 * a.duration_error) + "% in duration, " + short_number(a.tangential_error) +
+         " in tangential rebound (" + short_number(100 * a.margin_energy_error) + "% in energy at twice the dt); bound by " +
+         a.binding + " (" + std::to_string(a.probe_steps) + " impact steps measured)";
+}
+
 std::string scene_error_text(const LoadedScene& loaded, const SceneError& e) {
   return loaded.where(e.key()) + ": " + e.key() + ": " + e.what();
 }

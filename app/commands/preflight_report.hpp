@@ -24,6 +24,10 @@ std::string stop_text(const StabilityError& e);
 // "file:line: key: what" of a SceneError, placed at the key's line.
 std::string scene_error_text(const LoadedScene& loaded, const SceneError& e);
 
+// What time.dt_s = "auto" picked and why (core/contact/resolved_step.hpp): the dt, the worst
+// errors measured at it, the criterion that bound it; "" for a fixed dt.
+std::string auto_time_step_text(const TimeStepReport& ts);
+
 struct BuiltSimulation {
   std::optional<Simulation> sim;
   int status = 0;                        // kExitOk, or why there is no sim

@@ -237,6 +237,7 @@ std::optional<int> open_pictures(Run& run, ProgressReporter& progress) {
                    " s (critical " + short_number(ts.critical_s) + " s), " + std::to_string(sim.particle_count()) +
                    " particles, " + std::to_string(sim.threads()) + " thread(s) -> " + run.dir.string() +
                    (run.options.resume ? " (resumed at t = " + short_number(sim.time_s()) + " s)" : ""));
+  if (const std::string dt = auto_time_step_text(ts); !dt.empty()) progress.message("sievelab run: " + dt);
   return std::nullopt;
 }
 

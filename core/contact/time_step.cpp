@@ -50,12 +50,13 @@ CriticalTimeStep critical_time_step(double rayleigh_s, const SmallestContacts& c
   return out;
 }
 
-double auto_time_step_s(double critical_s) {
-  const double target = 0.5 * critical_s;
-  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+double round_time_step_at_or_below(double x_s) {
+  const double decade = std::pow(10.0, std::floor(std::log10(x_s)));
   for (double m : {8.0, 6.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.2, 1.0})
-    if (m * decade <= target) return m * decade;
+    if (m * decade <= x_s) return m * decade;
   return decade;
 }
+
+double auto_time_step_s(double critical_s) { return round_time_step_at_or_below(0.5 * critical_s); }
 
 }  // namespace sievelab

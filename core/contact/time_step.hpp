@@ -53,8 +53,12 @@ struct CriticalTimeStep {
 // The one formula of the critical step: the pair contact is two smallest particles (m/2, r/2).
 CriticalTimeStep critical_time_step(double rayleigh_s, const SmallestContacts& c, double impact_speed_mps);
 
-// A round dt (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten) at or below half the
-// critical step: at least 0.42 of that half (1-2-5 alone could lose 2.5x, i.e. 2.5x the run time).
+// The largest round dt (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a power of ten) at or below
+// x_s: at least 0.75 of it (1-2-5 alone could lose 2.5x, i.e. 2.5x the run time).
+double round_time_step_at_or_below(double x_s);
+
+// The round dt at or below half the critical step: the safe fixed dt that refusals suggest.
+// (time.dt_s = "auto" measures its dt instead: resolved_step.hpp.)
 double auto_time_step_s(double critical_s);
 
 }  // namespace sievelab

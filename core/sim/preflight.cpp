@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/contact/time_step.hpp"
+#include "core/sim/auto_step.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/world.hpp"
 
@@ -276,7 +277,13 @@ void check_release_resolved(World& w, const SimulationOptions& options, double r
   const std::size_t i_small = std::min_element(p.radius.begin(), p.radius.end()) - p.radius.begin();
   const CriticalTimeStep step =
       critical_time_step(ts.rayleigh_s, smallest_contacts(m, p.radius[i_small], p.mass[i_small]), v_mps);
-  if (m.dt_s <= step.critical_s) return;
+  if (ts.dt_auto) {  // "auto" measured its dt at the impact speed: measure again at the faster one
+    TimeStepReport faster = ts;
+    pick_auto_time_step(m, p, faster, release_mps);
+    if (m.dt_s <= faster.dt_s) return;
+  } else if (m.dt_s <= step.critical_s) {
+    return;
+  }
   std::ostringstream os;
   os << "the overlaps of the particles as placed release up to " << num(release_mps)
      << " m/s; at " << num(v_mps) << " m/s the shortest Hertz contact lasts " << num(step.hertz_contact_s)
@@ -341,7 +348,8 @@ TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_
   ts.dashpot_s = step.dashpot_s;
   ts.critical_s = step.critical_s;
   ts.dt_auto = sc.time.dt_auto;
-  ts.dt_s = sc.time.dt_auto ? auto_time_step_s(ts.critical_s) : sc.time.dt_s;
+  ts.dt_s = sc.time.dt_s;
+  if (sc.time.dt_auto) pick_auto_time_step(m, p, ts);
   return ts;
 }
 

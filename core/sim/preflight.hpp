@@ -43,7 +43,7 @@ std::string state_fault(const World& w);
 
 // The critical time step of the model's particles (the smallest one's contacts at the scene's
 // largest expected impact speed: its own speed, the fall of fall_height_m and twice the mesh's
-// peak speed), and the dt the run uses (time.dt_s, or auto_time_step_s of the critical step).
+// peak speed), and the dt the run uses (time.dt_s, or the pick of core/sim/auto_step.hpp).
 // The one place the critical step is computed (core/contact/time_step.hpp for the formulas).
 TimeStepReport time_step_report(const Model& m, const Particles& p, double fall_height_m);
 

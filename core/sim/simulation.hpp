@@ -26,6 +26,19 @@ struct TimeStepReport {
   double critical_s = 0;         // the largest dt we call safe: min(f_R * rayleigh, hertz / n_c, dashpot)
   double dt_s = 0;               // the dt the run uses
   bool dt_auto = false;
+  // time.dt_s = "auto" (core/contact/resolved_step.hpp): what the pick measured, worst over
+  // the scene's kinds of contact; zero and empty for a fixed dt
+  struct Auto {
+    double cap_s = 0;                 // the stability cap, kRayleighFraction rayleigh_s
+    double restitution_error = 0;     // |e - e_ref|
+    double duration_error = 0;        // |t_c / t_ref - 1|
+    double tangential_error = 0;      // |u - u_ref| / u_in
+    double margin_energy_error = 0;   // the impacts' energy error at kMarginFactor dt_s
+    std::string binding;              // why not the next larger candidate
+    std::string worst_kind;           // the kind of contact nearest its tolerance at the pick
+    int kinds = 0;                    // kinds of contact measured
+    long probe_steps = 0;             // impact steps integrated (the rule's cost)
+  } auto_step;
 };
 
 // A run stopped by a stability guard (exit status 3).

@@ -127,9 +127,11 @@ void set_domain(Model& m, const Scene& scene, const Particles& p, double fall_he
 }
 
 // A dt above the critical step is refused (StabilityError) unless options allow it, then it
-// is a warning.
+// is a warning. "auto" is bounded by its own measurement and the stability cap
+// (core/contact/resolved_step.hpp): it may pass the t_Hertz / 20 that the critical step
+// estimates for accuracy.
 void check_time_step(const Model& m, const Scene& scene, const SimulationOptions& options, State& state) {
-  if (m.dt_s <= m.time_step.critical_s) return;
+  if (m.dt_s <= m.time_step.critical_s || m.time_step.dt_auto) return;
   std::ostringstream os;
   os << "time.dt_s = " << m.dt_s << " s is above the critical time step " << m.time_step.critical_s
      << " s (the smaller of " << kRayleighFraction << " x the Rayleigh step " << m.time_step.rayleigh_s
