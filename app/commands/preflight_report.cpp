@@ -130,7 +130,8 @@ std::string auto_time_step_text(const TimeStepReport& ts) {
     std::snprintf(text, sizeof text, "%.3g", x);
     return std::string(text);
   };
-  return "time.dt_s = \"auto\" picked " + short_number(ts.dt_s) + " s: its worst impact of " + std::to_string(a.kinds) +
+  return "time.dt_s = \"auto\" picked " + short_number(ts.dt_s) + " s (critical step " + short_number(ts.critical_s) +
+         " s): its worst impact of " + std::to_string(a.kinds) +
          " kinds of contact (" + a.worst_kind + ") errs by " + short_number(a.restitution_error) + " in restitution, " +
          short_number(100 * a.duration_error) + "% in duration, " + short_number(a.tangential_error) +
          " in tangential rebound (" + short_number(100 * a.margin_energy_error) + "% in energy at twice the dt); bound by " +

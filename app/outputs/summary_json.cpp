@@ -49,14 +49,29 @@ ordered_json bed_bottom_json(const BedBottomSummary& b) {
           {"small_touched_mesh_final", b.small_touched_mesh_final}};
 }
 
+// "auto_pick": what time.dt_s = "auto" measured at its pick (core/contact/resolved_step.hpp);
+// null for a fixed dt.
 ordered_json time_step_json(const TimeStepReport& t) {
+  const TimeStepReport::Auto& a = t.auto_step;
+  ordered_json pick = nullptr;
+  if (t.dt_auto)
+    pick = {{"stability_cap_s", a.cap_s},
+            {"restitution_error", a.restitution_error},
+            {"duration_error", a.duration_error},
+            {"tangential_error", a.tangential_error},
+            {"margin_energy_error", a.margin_energy_error},
+            {"worst_contact", a.worst_kind},
+            {"binding", a.binding},
+            {"contact_kinds", a.kinds},
+            {"impact_steps", a.probe_steps}};
   return {{"rayleigh_s", t.rayleigh_s},
           {"hertz_contact_s", t.hertz_contact_s},
           {"dashpot_s", t.dashpot_s},  // inf (no damping) is written as null
           {"impact_speed_mps", t.impact_speed_mps},
           {"critical_s", t.critical_s},
           {"dt_s", t.dt_s},
-          {"dt_auto", t.dt_auto}};
+          {"dt_auto", t.dt_auto},
+          {"auto_pick", pick}};
 }
 
 ordered_json energy_json(const EnergyLedger& e) {

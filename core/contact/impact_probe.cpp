@@ -34,6 +34,12 @@ ImpactMeasure integrate_impact(const ImpactKind& kind, double dt_s, double phase
       ft = c.force.x();
       dissipated += c.dissipated_j;
       ++out.steps;
+      if (fn == 0 && w > 0) {  // coasting apart: see the header
+        end_s = t_s + dt_s + (-gap) / w;
+        dissipated += c.elastic_j;
+        gap = 0;
+        break;
+      }
     } else if (onset_s >= 0) {  // the contact ended in this step
       end_s = t_s + crossing_s(gap_old, gap, dt_s);
       fn = ft = 0;

@@ -15,6 +15,12 @@
 // it opening again; the normal restitution -w_out / w_in; the tangential rebound of the contact
 // points u_out / u_in; and the contact's own energy ledger, (kinetic after + dissipated -
 // kinetic before) / kinetic before, with the kinetic energy of the sliding 1/2 (2/7 m*) u^2.
+//
+// A damped contact's push ends before the bodies part: its force is clipped at zero while they
+// still overlap, and stays zero (K delta^(3/2) < eta delta^(1/4) w for every smaller overlap at
+// the same separating speed w), as does the tangential force (the Coulomb limit is mu F_n = 0).
+// The scheme then moves the gap on a straight line, so the rest is taken in one stroke: the end
+// at t + gap / w, and the spring's stored energy booked as dissipated, as the steps would book it.
 #pragma once
 
 #include "core/contact/contact_law.hpp"

@@ -10,7 +10,7 @@ namespace sievelab {
 
 namespace {
 
-constexpr double kPhases[] = {0.0, 1.0 / 3.0, 2.0 / 3.0};
+constexpr double kPhases[] = {0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 double elastic_duration_s(const ImpactKind& k) {
   return hertz_contact_duration_s(k.m_eff_kg, k.r_eff_m, k.law.e_star_pa, k.normal_speed_mps);

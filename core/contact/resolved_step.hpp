@@ -7,7 +7,8 @@
 // across it), an isolated impact is integrated with the step's scheme and contact law
 // (impact_probe.hpp) at round candidates (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 x 10^k) from the
 // stability cap down. The pick is the first candidate at which, for every kind and for the
-// gap closing at each of three phases between steps (0, 1/3, 2/3 of a step: the worst counts),
+// gap closing at each of eight phases between steps (k/8 of a step: the worst counts; the
+// error of the tangential rebound swings by a fifth with the phase),
 //   |e - e_ref| <= kRestitutionTolerance     (normal restitution, in units of the impact speed)
 //   |t_c / t_ref - 1| <= kDurationTolerance  (contact duration, onset to end)
 //   |u - u_ref| / u_in <= kTangentialTolerance (the contact points' tangential rebound: the

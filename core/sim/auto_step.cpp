@@ -88,8 +88,9 @@ void pick_auto_time_step(const Model& m, const Particles& p, TimeStepReport& ts,
   const ContactLaw& law = on_wall ? m.wall_law : m.particle_law;
   const std::string key = law.alpha > 0 ? (on_wall ? "contact.restitution_wall" : "contact.restitution_particle") : "time.dt_s";
   std::ostringstream os;
+  os.precision(3);
   os << "time.dt_s = \"auto\" finds no time step that resolves this scene's impacts at " << v_mps
-     << " m/s: down to " << pick.dt_s << " s (" << kMaxStepsPerContact << " steps per shortest Hertz contact) the "
+     << " m/s: its smallest candidate (the shortest Hertz contact / " << kMaxStepsPerContact << ") still leaves a "
      << pick.binding;
   if (key != "time.dt_s") os << "; a larger " << key << " (less damping) resolves in fewer steps";
   os << ", or set time.dt_s to a number (the critical step is " << ts.critical_s << " s)";

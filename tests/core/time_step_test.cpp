@@ -67,7 +67,7 @@ TEST(CriticalStep, AutoPicksASafeStep) {
   s.time.dt_auto = true;
   Simulation sim(s, {});
   EXPECT_TRUE(sim.time_step().dt_auto);
-  EXPECT_LE(sim.time_step().dt_s, sim.time_step().critical_s);
+  EXPECT_LE(sim.time_step().dt_s, kRayleighFraction * sim.time_step().rayleigh_s);  // its cap (resolved_step.hpp)
   // stiff glass makes the step shorter: E up 1000x, Hertz time down by 1000^(2/5) ~ 16x
   Scene stiff = s;
   stiff.material.youngs_modulus_pa = stiff.wall.youngs_modulus_pa = 6.68e10;
