@@ -110,6 +110,7 @@ std::string data_file_text(const Scene& scene, const Box& box, const std::vector
   return out.str();
 }
 
+// time.dt_s = "auto": the dt the run measures and takes (core/sim/auto_step.hpp).
 double export_dt_s(const Scene& scene) {
   if (!scene.time.dt_auto) return scene.time.dt_s;
   SimulationOptions options;

@@ -173,14 +173,18 @@ void vibration_section(PanelState& s, PanelContext& c) {
   if (ImGui::IsItemDeactivatedAfterEdit()) c.sim.push(SetTimeStep{s.dt_us * 1e-6, false});
   ImGui::SameLine();
   if (ImGui::Checkbox("auto", &s.dt_auto)) c.sim.push(SetTimeStep{s.dt_us * 1e-6, s.dt_auto});
-  help_marker("Changing dt rebuilds the run. 'auto' takes a safe fraction of the critical step.");
+  help_marker("Changing dt rebuilds the run. 'auto' takes the largest round dt at which the scene's own impacts "
+              "keep their restitution, duration and tangential rebound (docs/choosing_dt.md).");
   if (ts.critical_s > 0) {
-    const bool unsafe = ts.dt_s > ts.critical_s;
+    const bool unsafe = ts.dt_s > ts.critical_s && !ts.dt_auto;  // "auto" is bounded by its own measurement
     ImGui::TextColored(unsafe ? ImVec4(0.8f, 0.1f, 0.1f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_Text),
                        "dt %.3g us, critical %.3g us (%.0f%%)", ts.dt_s * 1e6, ts.critical_s * 1e6,
                        100 * ts.dt_s / ts.critical_s);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("Rayleigh %.3g us, Hertz contact %.3g us", ts.rayleigh_s * 1e6, ts.hertz_contact_s * 1e6);
+    if (ts.dt_auto)
+      ImGui::TextWrapped("auto: restitution error %.2g, duration %.2g%%; bound by %s", ts.auto_step.restitution_error,
+                         100 * ts.auto_step.duration_error, ts.auto_step.binding.c_str());
     ImGui::PopStyleColor();
   }
 }

@@ -20,18 +20,20 @@
 // explicit scheme's stability that a single impact cannot show (a bed's contacts act at once).
 //
 // The reference of each kind is the same impact at dt = t_Hertz / kReferenceStepsPerContact
-// (t_Hertz the elastic duration, Johnson eq. 11.24), whose errors are below 1e-4 in e and 2e-4
-// in duration for e >= 0.1 (2e-3 in duration at e = 0.01): converged against the tolerances.
+// (t_Hertz the elastic duration, Johnson eq. 11.24), whose errors (against t_Hertz / 32000, for
+// e from 0.01 to 1) are at most 2.2e-4 in e, 1.1e-3 in duration and 2.3e-3 in the tangential
+// rebound: a ninth of the tolerances or less.
 // Every kind of one law is the same dimensionless impact (X = delta / L, T = t v / L,
 // L = (m* v^2 / K)^(2/5); restitution.hpp): e and u / u_in are those of the law, t_c scales
 // with t_Hertz. So the reference is integrated once per law and scaled to each kind.
 //
 // The tolerances: the work-precision study of docs/choosing_dt.md finds the screening curves
-// of the default scene at dt = 1.5e-5 s within the seed noise of 1e-6 s, and its single
-// impacts at up to 1.8 Delta t_crit within 0.2% in rebound speed and 0.6% in duration; a
-// restitution error of 0.01 changes the energy an impact keeps, e^2, by at most 0.02 (2%, the
-// run's energy warning threshold), and 2% in duration is 2% in the time contacts hold the bed.
+// of the default scene within the seed noise of dt = 1e-6 s up to dt = 2e-5 s, where its
+// impacts err by up to 0.005 in e, 0.6% in duration and 0.023 in the tangential rebound; a
+// restitution error of 0.01 changes the energy an impact keeps, e^2, by at most 0.02 (the run's
+// energy warning threshold), and 2% in duration is 2% in the time contacts hold the bed.
 // Strongly damped contacts (e = 0.01) need about t_Hertz / 100, as the dashpot step found.
+// Cost: 6 220 impact steps (2.5e6 instructions) for the default scene.
 #pragma once
 
 #include <string>

@@ -13,6 +13,7 @@
 #include "app/export/stl_mesh.hpp"
 #include "app/scene/scene_file.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/sim/simulation.hpp"
 #include "temp_dir.hpp"
 
 namespace sievelab {
@@ -119,6 +120,35 @@ diameter_m = 10.5e-3
   EXPECT_NEAR(rows.back().first, 0.05, 1e-9);
   EXPECT_DOUBLE_EQ(rows.back().second, 0.5);  // the thrown sphere is through, the other not landed
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_LE(rows[i].second, rows[i - 1].second);  // never grows
+}
+
+// time.dt_s = "auto": the deck's timestep is the dt the run would measure and take
+// (core/contact/resolved_step.hpp), not a fraction of the critical step.
+TEST(ExportLiggghts, AutoTimeStepIsTheRunsPick) {
+  const std::string toml = R"(
+name = "export_auto"
+[time]
+dt_s = "auto"
+duration_s = 0.01
+[mesh]
+kind = "plate"
+[[particle]]
+position_m = [0.0, 0.0, 0.01]
+velocity_mps = [0.0, 0.0, -1.0]
+diameter_m = 7e-3
+)";
+  const Scene scene = load_scene_text(toml, "export_auto.toml").scene;
+  const TimeStepReport ts = Simulation(scene, SimulationOptions{1, false}).time_step();
+  ASSERT_TRUE(ts.dt_auto);
+  ASSERT_GT(ts.auto_step.probe_steps, 0);
+  const auto dir = test_temp_dir("export_liggghts_auto");
+  export_liggghts(scene, dir, LiggghtsExportOptions{});
+  std::ifstream deck(dir / "in.sievelab");
+  std::string line;
+  double dt_s = 0;
+  while (std::getline(deck, line))
+    if (line.rfind("timestep", 0) == 0) dt_s = std::stod(line.substr(8));
+  EXPECT_NEAR(dt_s, ts.dt_s, 1e-9 * ts.dt_s);
 }
 
 }  // namespace
