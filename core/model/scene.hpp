@@ -23,7 +23,7 @@ bool parse_bead_aperture(const std::string& text, BeadAperture& out);
 
 struct TimeSection {
   double dt_s = 1e-5;
-  bool dt_auto = false;       // time.dt_s = "auto": a safe fraction of the critical step
+  bool dt_auto = false;       // time.dt_s = "auto": measured on the scene's impacts (core/contact/resolved_step.hpp)
   double duration_s = 2.0;    // of vibration, after settling
 };
 
