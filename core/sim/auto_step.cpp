@@ -90,7 +90,7 @@ void pick_auto_time_step(const Model& m, const Particles& p, TimeStepReport& ts,
   std::ostringstream os;
   os.precision(3);
   os << "time.dt_s = \"auto\" finds no time step that resolves this scene's impacts at " << v_mps
-     << " m/s: its smallest candidate (the shortest Hertz contact / " << kMaxStepsPerContact << ") still leaves a "
+     << " m/s: its smallest candidate (the shortest Hertz contact / " << static_cast<int>(kMaxStepsPerContact) << ") still leaves a "
      << pick.binding;
   if (key != "time.dt_s") os << "; a larger " << key << " (less damping) resolves in fewer steps";
   os << ", or set time.dt_s to a number (the critical step is " << ts.critical_s << " s)";
