@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--allow-unstable", run.allow_unstable, "run a dt above the critical time step (warns)");
   run_cmd->add_flag("--force", run.force, "write into a non-empty --out folder (replaces a previous run's outputs)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress output");
+  run_cmd->add_flag("--stage-times", run.stage_times, "time each stage of the step (neighbour list, contacts, "
+                                                      "integration, ...) into summary.json's stage_times");
   auto* pictures = run_cmd->add_option_group("pictures", "frames and video (need the off-screen renderer)");
   pictures->add_option("--frames", run.frames.frames_dir, "write PNG frames of the bed into this folder");
   pictures->add_option("--frame-every", run.frames.frame_every_s, "simulated seconds between frames "

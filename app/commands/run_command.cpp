@@ -288,6 +288,7 @@ bool vibrate_and_save(Run& run, RunOutputs& csv, ProgressReporter& progress) {
                                           sieve_drawing_of(sim), o.resume ? sim.time_s() : -1.0);
   Schedule checkpoints(o.checkpoint_every_s, sim.time_step().dt_s, sim.time_s());
   LoopOutputs loop{csv, run.frames.get(), run.vtk.get(), &checkpoints, [&] { run.save_state(); }};
+  if (o.stage_times) run.summary.stage_times = StageTimes{};
   const bool complete = vibrate(sim, scene, loop, run.summary, progress, o.resume);
   run.save_state();  // at the end and on Ctrl-C: a complete or interrupted run can continue
   RunSummary& summary = run.summary;

@@ -22,6 +22,7 @@ struct RunOptions {
   bool allow_unstable = false;       // run a dt above the critical step (with a warning)
   bool force = false;                // write into a non-empty --out (removes only what runs wrote there)
   bool quiet = false;                // no progress output
+  bool stage_times = false;          // summary.json's stage_times: wall time per stage of the step
   std::string out_dir;
   FrameOptions frames;
   // app/commands/run_resume.hpp: continue the run in out_dir from its state.bin; save it every S too

@@ -66,7 +66,12 @@ bool vibrate(Simulation& sim, const Scene& scene, LoopOutputs& out, RunSummary& 
     summary.total_steps = sim.step_count();
     summary.sim_time_s = sim.time_s();
     summary.step_wall_time_s = std::chrono::duration<double>(Clock::now() - step_start).count();
+    if (summary.stage_times) summary.stage_times = sim.stage_times();
   };
+  if (summary.stage_times) {  // asked for (--stage-times): the vibration steps of this part only
+    sim.reset_stage_times();
+    sim.time_stages(true);
+  }
   const auto record = [&] {
     summary.final_sample = out.csv.record(sim);
     ++summary.samples;

@@ -12,7 +12,7 @@ sievelab_target_defaults(sievelab_gui_sim)
 # GLFW, no ImGui, so that tests/gui can check them.
 if(TARGET sievelab_render)
   add_library(sievelab_gui_view STATIC window_layout.cpp orbit_camera.cpp run_history.cpp snapshot_ring.cpp
-                                        numbered_file.cpp recent_files.cpp gui_keys.cpp)
+                                        numbered_file.cpp recent_files.cpp gui_keys.cpp shown_dump.cpp)
   target_link_libraries(sievelab_gui_view PUBLIC sievelab_gui_sim sievelab_render)
   sievelab_target_defaults(sievelab_gui_view)
 endif()

@@ -1,5 +1,6 @@
 #include "app/gui/gui_app.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -165,10 +166,6 @@ void take_new_frame(GuiSession& g) {
   g.ui.replay_index = std::min(g.ui.replay_index, g.ring.empty() ? 0 : g.ring.size() - 1);
 }
 
-const Snapshot& shown_snapshot(const GuiSession& g) {
-  return g.ui.replaying && !g.ring.empty() ? g.ring.at(g.ui.replay_index) : g.sim.latest().snapshot;
-}
-
 void build_ui(GuiSession& g, const WindowLayout& layout) {
   const SimFrame& frame = g.sim.latest();
   const Snapshot& shown = shown_snapshot(g);
@@ -186,7 +183,9 @@ void build_ui(GuiSession& g, const WindowLayout& layout) {
   draw_plot_panels(c);
   draw_view_window(layout, g.view, frame, shown);
   draw_replay_bar(c);
-  draw_colour_key(c, shown);
+  const int view_w = std::max(1, static_cast<int>(layout.view3d.width()));
+  const int view_h = std::max(1, static_cast<int>(layout.view3d.height()));
+  draw_colour_key(c, SnapshotRenderer::scales_for(shown, render_options(g.view, shown, view_w, view_h)));
   draw_info_overlay(c, ShownSnapshot{shown, g.contacts, g.ui.replaying}, g.times);
   draw_help_overlay(g.ui, layout);
   ImGui::Render();
@@ -313,6 +312,10 @@ void shut_down(GuiSession& g) {
 }
 
 }  // namespace
+
+const Snapshot& shown_snapshot(const GuiSession& g) {
+  return g.ui.replaying && !g.ring.empty() ? g.ring.at(g.ui.replay_index) : g.sim.latest().snapshot;
+}
 
 int run_gui(const GuiOptions& o) {
   LoadedScene loaded;

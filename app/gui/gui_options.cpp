@@ -1,6 +1,7 @@
 #include "app/gui/gui_options.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 
@@ -48,6 +49,11 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
   std::string live;
   app.add_option("--live-change", live, "scripted: T,F,A - at t = T s set F Hz and A mm live, then run to --run-for")
       ->type_name("T,F,A");
+  std::string replay_check;
+  app.add_option("--replay-check", replay_check, "scripted: T,FILE - write the snapshot shown at t >= T, the one the "
+                                                 "replay bar scrubs back to at the end, and the live one after End, "
+                                                 "to FILE")
+      ->type_name("T,FILE");
   app.add_option("--timeout", out.timeout_s, "scripted: give up after this many wall seconds (exit 1)")
       ->check(CLI::NonNegativeNumber);
   try {
@@ -76,6 +82,17 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
       problem = "--live-change " + live + ": expected T,F,A with T > 0 s, F > 0 Hz, A >= 0 mm";
     else if (!(out.run_for_s > out.live_t_s))
       problem = "--live-change " + live + ": needs --run-for later than its time";
+  }
+  if (problem.empty() && !replay_check.empty()) {
+    const std::size_t comma = replay_check.find(',');
+    char* end = nullptr;
+    const std::string t = replay_check.substr(0, comma);
+    out.replay_check_t_s = std::strtod(t.c_str(), &end);
+    out.replay_check_file = comma == std::string::npos ? "" : replay_check.substr(comma + 1);
+    if (t.empty() || *end != 0 || !(out.replay_check_t_s > 0) || out.replay_check_file.empty())
+      problem = "--replay-check " + replay_check + ": expected T,FILE with T > 0 s";
+    else if (!(out.run_for_s > out.replay_check_t_s))
+      problem = "--replay-check " + replay_check + ": needs --run-for later than its time";
   }
   if (!problem.empty()) {
     std::fprintf(stderr, "sievelab-gui: %s\n", problem.c_str());

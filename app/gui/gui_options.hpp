@@ -3,12 +3,17 @@
 //                [--speed-limit R] [--view oblique|top|side] [--colour size|speed|height]
 //                [--samples N] [--output-dir D] [--run-for T] [--screenshot out.png] [--quit]
 //                [--timeout S] [--press KEYS] [--drop FILE] [--live-change T,F,A]
+//                [--replay-check T,FILE]
 // Scripted mode (tests, reports): --run-for T runs to simulated time T and pauses there;
 // --live-change T,F,A first runs to T, sets F (Hz) and A (mm) live, then runs on to --run-for;
 // --drop FILE drops a scene file on the window at the first frame (the event GLFW would
 // deliver); --press KEYS presses keys ("F1,ctrl+s", see gui_keys.hpp) one a frame once the
 // run is there; --screenshot writes the whole window as a PNG after that (or at once without
-// --run-for); --quit closes the window afterwards.
+// --run-for); --quit closes the window afterwards. --replay-check T,FILE appends to FILE
+// (shown_dump.hpp) the snapshot shown when the first one the replay keeps at or after T is on
+// screen ("mark"); at the run's end, before the keys, it scrubs the replay back to that one as
+// the replay bar's slider does and appends what is then shown ("scrubbed"), leaves the replay
+// with End and appends the live snapshot ("live").
 #pragma once
 #include <string>
 #include <vector>
@@ -38,6 +43,8 @@ struct GuiOptions {
   std::vector<std::string> press;    // scripted: key chords, pressed one a frame at the run's end
   std::string drop;                  // scripted: a scene file dropped at the first frame
   double live_t_s = -1, live_frequency_hz = 0, live_amplitude_mm = 0;  // scripted --live-change
+  double replay_check_t_s = -1;      // scripted --replay-check T,FILE (< 0: none)
+  std::string replay_check_file;
   bool scripted() const { return run_for_s > 0 || !screenshot.empty() || quit; }
 };
 

@@ -1,6 +1,7 @@
 // The scripted mode (gui_options.hpp): runs the window to a given state without a user, for
 // tests and for the README's pictures. It acts only as a user would: commands, the drop
-// callback, and key presses through the same handler as the keyboard's.
+// callback, key presses through the same handler as the keyboard's, and the replay bar's
+// scrub (panels.hpp scrub_replay).
 #include <chrono>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 
 #include "app/gui/gui_keys.hpp"
 #include "app/gui/gui_session.hpp"
+#include "app/gui/shown_dump.hpp"
 
 namespace sievelab {
 namespace {
@@ -39,6 +41,64 @@ void steer_run(GuiSession& g, const SimFrame& frame) {
     g.sim.push(SetVibration{o.live_frequency_hz, o.live_amplitude_mm * 1e-3});
     g.sim.push(RunTo{o.run_for_s});
   }
+}
+
+// --replay-check: appends what the window shows to the check's file.
+void record_shown(GuiSession& g, const char* label) {
+  if (append_shown_snapshot(g.options.replay_check_file, label, shown_snapshot(g), g.ui.replaying)) return;
+  std::fprintf(stderr, "sievelab-gui: --replay-check: cannot write %s\n", g.options.replay_check_file.c_str());
+  g.status = 1;
+}
+
+// --replay-check on the way: the first snapshot at or after T that the replay kept, while it
+// is on screen (live: the newest frame, kept as it came in).
+void mark_for_replay(GuiSession& g, const SimFrame& frame) {
+  ScriptState& sc = g.script;
+  const double t_s = frame.snapshot.t_s;
+  if (g.options.replay_check_t_s <= 0 || sc.replay != ScriptState::Replay::waiting || frame.sequence == 0) return;
+  if (g.ui.replaying || g.ring.empty() || t_s < g.options.replay_check_t_s || g.ring.newest_t_s() != t_s) return;
+  record_shown(g, "mark");
+  sc.replay_mark_t_s = t_s;
+  sc.replay = ScriptState::Replay::marked;
+}
+
+// --replay-check at the run's end: back to the mark through the replay bar's slider, what is
+// shown then, End (through the key handler), the live snapshot. True while it has work left.
+bool check_replay(GuiSession& g, const SimFrame& frame) {
+  using Replay = ScriptState::Replay;
+  ScriptState& sc = g.script;
+  if (g.options.replay_check_t_s <= 0 || sc.replay == Replay::done) return false;
+  const auto next = [&](Replay r) {
+    sc.replay = r;
+    sc.frames_in_replay_stage = 0;
+  };
+  ++sc.frames_in_replay_stage;
+  switch (sc.replay) {
+    case Replay::waiting:
+      std::fprintf(stderr, "sievelab-gui: --replay-check: no snapshot at or after t = %g s was kept before the end\n",
+                   g.options.replay_check_t_s);
+      g.status = 1;
+      next(Replay::done);
+      return false;
+    case Replay::marked:
+      scrub_replay(g.ui, g.ring, g.sim, g.ring.index_near(sc.replay_mark_t_s));
+      next(Replay::scrubbed);
+      return true;
+    case Replay::scrubbed:  // a frame or two later, with the replayed bed drawn
+      if (sc.frames_in_replay_stage < 2 || g.drawn_replay != g.ui.replay_index + 1) return true;
+      record_shown(g, "scrubbed");
+      g.pending_keys.push_back({GLFW_KEY_END, 0});
+      next(Replay::leaving);
+      return true;
+    case Replay::leaving:
+      if (sc.frames_in_replay_stage < 2 || g.ui.replaying || g.drawn_replay != 0 || g.drawn_sequence != frame.sequence)
+        return true;
+      record_shown(g, "live");
+      next(Replay::done);
+      return false;
+    case Replay::done: break;
+  }
+  return false;
 }
 
 bool script_done(const GuiSession& g, const SimFrame& frame) {
@@ -85,12 +145,15 @@ void scripted_frame(GuiSession& g, int fb_w, int fb_h) {
     return;
   }
   steer_run(g, frame);
+  mark_for_replay(g, frame);
   // A few frames after the run is there, so that the panels and the bed show its end; then
   // the keys, one a frame; then (the bed drawn up to date) the screenshot.
   if (sc.frames_since_done < 0 && script_done(g, frame)) sc.frames_since_done = 0;
   const bool bed_current = g.drawn_sequence == frame.sequence || g.drawn_replay > 0;
   if (sc.frames_since_done >= 0 && ++sc.frames_since_done >= 4 && bed_current) {
-    if (sc.keys_pressed < o.press.size()) {
+    if (check_replay(g, frame)) {
+      // the keys and the screenshot come after the replay check
+    } else if (sc.keys_pressed < o.press.size()) {
       int key = 0, mods = 0;
       parse_key_chord(o.press[sc.keys_pressed++], key, mods);  // checked by parse_gui_options
       g.pending_keys.push_back({key, mods});

@@ -31,6 +31,10 @@ struct ScriptState {
   std::size_t keys_pressed = 0;
   int frames_since_keys = 0;
   bool shot_taken = false;
+  // --replay-check: where it is, the time of the snapshot it marked, frames in the stage so far
+  enum class Replay : std::uint8_t { waiting, marked, scrubbed, leaving, done } replay = Replay::waiting;
+  double replay_mark_t_s = 0;
+  int frames_in_replay_stage = 0;
 };
 
 struct GuiSession {
@@ -62,6 +66,9 @@ struct GuiSession {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_frame = start;
 };
+
+// gui_app.cpp: the snapshot the 3D view and the overlays show (the replayed one or the newest).
+const Snapshot& shown_snapshot(const GuiSession& session);
 
 // gui_input.cpp: the GLFW callbacks (keys, drops) and what they do.
 void install_input_callbacks(GuiSession& session);  // before ImGui's, which chain to them

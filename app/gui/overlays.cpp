@@ -32,17 +32,88 @@ void info_row(const char* name, const char* tip, const char* format, ...) {
   va_end(args);
 }
 
-// A bar of the timing view: width in proportion to the dearest entry, the time beside it.
-void timing_bar(const char* name, double seconds, double largest_s) {
-  ImGui::TextUnformatted(name);
-  ImGui::SameLine(150);
-  const float w = 120.0f * static_cast<float>(largest_s > 0 ? seconds / largest_s : 0);
+// The step's stages as the info overlay names them (core/sim/stage_times.hpp, in its order).
+struct TimingLabel {
+  const char* name;
+  const char* tip;
+};
+constexpr TimingLabel kStageLabels[kStageCount] = {
+    {"integration", "pass A: the first half kick and the drift of every particle (paper Eqs. 11-14)"},
+    {"mesh motion", "the mesh and the column moved to t + dt"},
+    {"neighbour list", "the Verlet list and its pair table, rebuilt when a particle has moved half the skin"},
+    {"contacts: cross pairs", "pass B: particle-particle contacts of the pairs that cross from one block into another"},
+    {"contacts: block, walls, mesh",
+     "pass C: particle-particle contacts inside each block, the column, planes and mesh, gravity and the second "
+     "half kick, fused in one loop over the particles (so not timed apart)"},
+    {"diagnostics", "the sieve's tallies, the energy ledger check and the cycle-blocking observations"},
+};
+constexpr const char* kStageTimingTip =
+    "Wall time of each stage of Simulation::step, taken by the thread that runs the step around each stage: a "
+    "parallel pass's time includes the waits at its end-of-pass barrier. Means per step over the steps since "
+    "the simulation thread's previous publication.";
+
+// The right-hand column pair of the timing table: what the threads call besides the step.
+struct CallTime {
+  TimingLabel label;
+  double seconds;
+};
+
+void timing_cell_text(int column, const TimingLabel& label) {
+  ImGui::TableSetColumnIndex(column);
+  ImGui::TextUnformatted(label.name);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", label.tip);
+}
+
+// One row: a stage (us per step, its share of the step and a bar of it) and, beside it, a call.
+void timing_row(const TimingLabel& stage, double stage_s, double step_s, const CallTime* call) {
+  ImGui::TableNextRow();
+  timing_cell_text(0, stage);
+  ImGui::TableSetColumnIndex(1);
+  ImGui::Text("%.1f", stage_s * 1e6);
+  const double share = step_s > 0 ? stage_s / step_s : 0;
+  ImGui::TableSetColumnIndex(2);
+  ImGui::Text("%.0f %%", 100 * share);
+  ImGui::TableSetColumnIndex(3);
   const ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + std::max(w, 1.0f), p.y + 13),
+  ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 3),
+                                            ImVec2(p.x + std::max(50.0f * static_cast<float>(share), 1.0f), p.y + 13),
                                             IM_COL32(0, 114, 178, 255));
-  ImGui::Dummy(ImVec2(124, 14));
-  ImGui::SameLine();
-  ImGui::Text("%7.3f ms", seconds * 1e3);
+  ImGui::Dummy(ImVec2(50, 14));
+  if (!call) return;
+  timing_cell_text(4, call->label);
+  ImGui::TableSetColumnIndex(5);
+  ImGui::Text("%.3f", call->seconds * 1e3);
+}
+
+// The timing view: the step's stages, us per step and % of the step (simulation thread), and
+// beside them the other calls, ms per call (simulation thread) or per frame (UI thread).
+void draw_timing_table(const SimStatus& st, const UiTimes& times) {
+  double step_s = 0;
+  for (double x : st.stage_mean_s) step_s += x;
+  const CallTime calls[] = {
+      {{"sample (blocking)", "simulation thread: a diagnostics sample that updates the blocking map"}, st.sample_wall_s},
+      {{"snapshot copy", "simulation thread: the copy of a publication"}, st.snapshot_wall_s},
+      {{"Simulation::step", "simulation thread: one whole step, smoothed over ~50 steps"}, st.step_wall_s},
+      {{"draw bed", "UI thread: the bed drawn into the 3D view (when it is redrawn)"}, times.draw_bed_s},
+      {{"UI frame", "UI thread: one frame's work (panels, overlays, bed, present), no pacing sleep"}, times.frame_s},
+  };
+  constexpr int kCalls = sizeof calls / sizeof calls[0];
+  if (!ImGui::BeginTable("timing", 6, ImGuiTableFlags_SizingFixedFit)) return;
+  ImGui::TableNextRow();
+  ImGui::TableSetColumnIndex(0);
+  ImGui::TextDisabled("step stages, mean of %llu", static_cast<unsigned long long>(st.stage_mean_steps));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kStageTimingTip);
+  ImGui::TableSetColumnIndex(1);
+  ImGui::TextDisabled("us");
+  ImGui::TableSetColumnIndex(2);
+  ImGui::TextDisabled("%%");
+  ImGui::TableSetColumnIndex(4);
+  ImGui::TextDisabled("per call");
+  ImGui::TableSetColumnIndex(5);
+  ImGui::TextDisabled("ms");
+  for (int k = 0; k < kStageCount; ++k) timing_row(kStageLabels[k], st.stage_mean_s[k], step_s, k < kCalls ? &calls[k] : nullptr);
+  timing_row({"step (sum)", kStageTimingTip}, step_s, step_s, nullptr);
+  ImGui::EndTable();
 }
 
 }  // namespace
@@ -162,20 +233,28 @@ void draw_info_overlay(const PanelContext& c, const ShownSnapshot& shown, const 
     ImGui::EndTable();
   }
   ImGui::Separator();
-  ImGui::TextDisabled("time per call (simulation thread | UI thread)");
-  const double largest = std::max({st.step_wall_s, st.sample_wall_s, st.snapshot_wall_s, times.draw_bed_s, times.frame_s});
-  timing_bar("step", st.step_wall_s, largest);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Simulation::step: neighbour list, contacts, mesh and integration together (the core keeps no "
-                      "per-stage clock)");
-  timing_bar("sample (blocking)", st.sample_wall_s, largest);
-  timing_bar("snapshot copy", st.snapshot_wall_s, largest);
-  timing_bar("draw bed", times.draw_bed_s, largest);
-  timing_bar("UI frame", times.frame_s, largest);
+  draw_timing_table(st, times);
   ImGui::End();
 }
 
-void draw_colour_key(const PanelContext& c, const Snapshot& s) {
+// A colour bar of the renderer's scale (render/colour_map.hpp), 0 to `top` under its title.
+void colour_bar(ImDrawList& list, const char* title, const char* top_format, float top) {
+  ImGui::TextUnformatted(title);
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const int steps = 32;
+  const float w = 160, h = 12;
+  for (int k = 0; k < steps; ++k)
+    list.AddRectFilled(ImVec2(p.x + w * k / steps, p.y), ImVec2(p.x + w * (k + 1) / steps + 0.5f, p.y + h),
+                       to_u32(sequential_colour((k + 0.5f) / steps)));
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::Text("0");
+  char text[32];
+  std::snprintf(text, sizeof text, top_format, top);
+  ImGui::SameLine(w - ImGui::CalcTextSize(text).x + ImGui::GetStyle().WindowPadding.x);
+  ImGui::TextUnformatted(text);
+}
+
+void draw_colour_key(const PanelContext& c, const FrameScales& scales) {
   const PixelRect& r = c.layout.view3d;
   const Palette palette;
   const ViewSettings& v = c.view;
@@ -198,27 +277,18 @@ void draw_colour_key(const PanelContext& c, const Snapshot& s) {
     swatch(to_u32(palette.small_particle), true, text);
     std::snprintf(text, sizeof text, "large, %.3g mm", particles.large_diameter_m * 1e3);
     swatch(to_u32(palette.large_particle), true, text);
+  } else if (v.colour_by == ColourBy::speed) {
+    colour_bar(list, "speed (m/s)", "%.2g", scales.particle_max);
   } else {
-    // the renderer's scale: 0 to the snapshot's largest value (snapshot_renderer.cpp)
-    float top = 0;
-    const float mesh_top = static_cast<float>((std::isfinite(s.mesh.top_z_m) ? s.mesh.top_z_m : 0.0) + s.mesh_z_m);
-    for (std::size_t i = 0; i < s.x_m.size(); ++i)
-      top = std::max(top, v.colour_by == ColourBy::speed ? (i < s.speed_mps.size() ? s.speed_mps[i] : 0.0f)
-                                                         : 1e3f * (s.z_m[i] - mesh_top));
-    ImGui::TextUnformatted(v.colour_by == ColourBy::speed ? "speed (m/s)" : "height above the mesh (mm)");
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    const int steps = 32;
-    const float w = 160, h = 12;
-    for (int k = 0; k < steps; ++k)
-      list.AddRectFilled(ImVec2(p.x + w * k / steps, p.y), ImVec2(p.x + w * (k + 1) / steps + 0.5f, p.y + h),
-                         to_u32(sequential_colour((k + 0.5f) / steps)));
-    ImGui::Dummy(ImVec2(w, h));
-    ImGui::Text("0");
-    std::snprintf(text, sizeof text, v.colour_by == ColourBy::speed ? "%.2g" : "%.0f", top);
-    ImGui::SameLine(w - ImGui::CalcTextSize(text).x + ImGui::GetStyle().WindowPadding.x);
-    ImGui::TextUnformatted(text);
+    colour_bar(list, "height above the mesh (mm)", "%.0f", 1e3f * scales.particle_max);
   }
-  swatch(to_u32(palette.blocked_aperture), false, v.highlight_plugging ? "blocked aperture / its plug" : "blocked aperture");
+  // the apertures as the renderer paints them: by plug dwell in the top view's map, else red
+  if (scales.dwell_map) {
+    colour_bar(list, "blocked apertures: plug dwell (s)", "%.3g", scales.dwell_max_s);
+    if (v.highlight_plugging) swatch(to_u32(palette.blocked_aperture), true, "plugging particle");
+  } else {
+    swatch(to_u32(palette.blocked_aperture), false, v.highlight_plugging ? "blocked aperture / its plug" : "blocked aperture");
+  }
   ImGui::End();
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "app/gui/panels.hpp"
+#include "render/snapshot_renderer.hpp"
 
 namespace sievelab {
 
@@ -31,6 +32,8 @@ int count_contacts(const Snapshot& snapshot);
 void draw_view_window(const WindowLayout& layout, ViewSettings& view, const SimFrame& frame, const Snapshot& shown);
 void draw_help_overlay(WindowState& window, const WindowLayout& layout);
 void draw_info_overlay(const PanelContext& context, const ShownSnapshot& shown, const UiTimes& times);
-void draw_colour_key(const PanelContext& context, const Snapshot& shown);
+// The key of the colours the 3D view draws with: `scales` are the renderer's for the shown
+// snapshot and the view's options (SnapshotRenderer::scales_for).
+void draw_colour_key(const PanelContext& context, const FrameScales& scales);
 
 }  // namespace sievelab

@@ -284,6 +284,12 @@ void replay_step(WindowState& w, const SnapshotRing& ring, SimulationThread& sim
   w.replay_index = static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(ring.size()) - 1));
 }
 
+void scrub_replay(WindowState& w, const SnapshotRing& ring, SimulationThread& sim, std::size_t index) {
+  if (ring.empty()) return;
+  replay_step(w, ring, sim, 0);
+  w.replay_index = std::min(index, ring.size() - 1);
+}
+
 void draw_toolbar(PanelState& s, PanelContext& c) {
   place(c.layout.toolbar);
   ImGui::Begin("Run", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
@@ -367,10 +373,8 @@ void draw_replay_bar(PanelContext& c) {
   char label[96];
   std::snprintf(label, sizeof label, "t = %.3f s (%.2f s back)", shown_t_s, ring.newest_t_s() - shown_t_s);
   ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - 150));
-  if (ImGui::SliderInt("##scrub", &index, 0, static_cast<int>(ring.size()) - 1, label)) {
-    replay_step(w, ring, c.sim, 0);
-    w.replay_index = static_cast<std::size_t>(index);
-  }
+  if (ImGui::SliderInt("##scrub", &index, 0, static_cast<int>(ring.size()) - 1, label))
+    scrub_replay(w, ring, c.sim, static_cast<std::size_t>(index));
   ImGui::SameLine();
   ImGui::TextDisabled("%zu kept, %.1f/%.0f MB", ring.size(), static_cast<double>(ring.bytes()) / (1 << 20),
                       static_cast<double>(ring.budget_bytes()) / (1 << 20));

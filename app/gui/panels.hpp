@@ -84,9 +84,11 @@ struct PanelContext {
 
 // Steps in one vibration period 1/F at the run's dt (Shift+Right), at least 1.
 int steps_per_period(const SimStatus& status);
-// Leaves the replay when it is on, else pauses and shows the snapshot `back` steps before the
-// newest kept one (clamped to the ring).
-void replay_step(WindowState& window, const SnapshotRing& ring, SimulationThread& sim, int back);
+// Moves the replay `delta` kept snapshots on (negative: back), clamped to the ring; a replay
+// that is not on yet starts at the newest kept one and pauses the run.
+void replay_step(WindowState& window, const SnapshotRing& ring, SimulationThread& sim, int delta);
+// What dragging the replay bar's slider to `index` does (the scripted mode does the same).
+void scrub_replay(WindowState& window, const SnapshotRing& ring, SimulationThread& sim, std::size_t index);
 
 // Copies the run's scene into the edit fields when a new run has started.
 void sync_panel_state(PanelState& state, const SimFrame& frame);

@@ -102,6 +102,9 @@ bool SimulationLoop::rebuild(const Scene& scene) {
     return false;
   }
   sim_ = std::move(sim);
+  sim_->time_stages(true);  // the info overlay's per-stage view (take_stage_means)
+  status_.stage_mean_s = {};
+  status_.stage_mean_steps = 0;
   scene_ = scene;
   ++status_.run_id;
   status_.scene = scene_;
@@ -306,8 +309,18 @@ void SimulationLoop::sample() {
   next_sample_ = static_cast<std::uint64_t>((sim_->time_s() + 0.5 * dt_s) / scene_.output.every_s) + 1;
 }
 
+// The stage sums since the last publication, as means per step; the sums start again.
+void SimulationLoop::take_stage_means() {
+  const StageTimes& t = sim_->stage_times();
+  if (t.steps == 0) return;
+  for (int k = 0; k < kStageCount; ++k) status_.stage_mean_s[k] = t.seconds[k] / static_cast<double>(t.steps);
+  status_.stage_mean_steps = t.steps;
+  sim_->reset_stage_times();
+}
+
 void SimulationLoop::publish() {
   if (status_.phase == RunPhase::running || status_.phase == RunPhase::paused) status_.phase = running_phase();
+  if (sim_) take_stage_means();
   SimFrame& frame = frames_.back();
   const auto before = Clock::now();
   if (sim_) frame.snapshot = sim_->snapshot();

@@ -5,6 +5,7 @@
 // SimulationLoop is synchronous (tests drive it tick by tick); SimulationThread (sim_thread.hpp)
 // runs it on a thread of its own. Nothing here knows about GL or ImGui.
 #pragma once
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -48,10 +49,13 @@ struct SimStatus {
   // is what an exact integration would keep at 0, judged against the bed's energy scale
   // (kinetic + |potential| + elastic + work in).
   double energy_residual_j = 0, energy_scale_j = 0;
-  // Wall time per call of what the loop calls, smoothed over ~50 calls: Simulation::step (the
-  // neighbour list, contacts, mesh and integration together: the core keeps no per-stage
-  // clock), the diagnostics sample, and the snapshot copy of a publication.
+  // Wall time per call of what the loop calls, smoothed over ~50 calls: Simulation::step, the
+  // diagnostics sample, and the snapshot copy of a publication.
   double step_wall_s = 0, sample_wall_s = 0, snapshot_wall_s = 0;
+  // The step's stages (core/sim/stage_times.hpp): the mean wall time per step of each over the
+  // steps since the publication before (stage_mean_steps of them; kept while none are taken).
+  std::array<double, kStageCount> stage_mean_s{};
+  std::uint64_t stage_mean_steps = 0;
   SettleProgress settle;                 // while settling: how far it has come (core/sim/simulation.hpp)
   std::vector<std::string> warnings;     // the simulation's
   std::string error;                     // the last refused command or the stability stop; "" if none
@@ -113,6 +117,7 @@ class SimulationLoop {
   void step_once();
   void sample();
   void note_stretch_break();
+  void take_stage_means();
   RunPhase running_phase() const;
 
   Scene scene_;

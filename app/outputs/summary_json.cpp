@@ -25,6 +25,14 @@ ordered_json sample_json(const Sample& s) {
           {"small_touched_mesh_fraction", s.small_touched_mesh_fraction}};
 }
 
+// The mean wall time of each stage per step, in microseconds, and their sum.
+ordered_json stage_times_json(const StageTimes& t) {
+  const double per_step_us = t.steps > 0 ? 1e6 / static_cast<double>(t.steps) : 0;
+  ordered_json stages = ordered_json::object();
+  for (int k = 0; k < kStageCount; ++k) stages[stage_name(static_cast<Stage>(k))] = t.seconds[k] * per_step_us;
+  return {{"steps", t.steps}, {"us_per_step", stages}, {"sum_us_per_step", t.total_s() * per_step_us}};
+}
+
 ordered_json blocking_json(const BlockingSummary& b) {
   return {{"cycles", b.cycles},
           {"cycle_mean", b.cycle_mean},
@@ -94,6 +102,7 @@ std::string summary_json_text(const RunSummary& s) {
   j["steps_per_second"] = s.steps_per_second();
   j["sim_time_s"] = s.sim_time_s;
   j["real_time_factor"] = s.real_time_factor();
+  j["stage_times"] = s.stage_times ? stage_times_json(*s.stage_times) : ordered_json(nullptr);
   j["samples"] = s.samples;
   j["frames_written"] = or_null(s.frames_written);
   j["vtk_dumps"] = or_null(s.vtk_dumps);

@@ -42,6 +42,8 @@ struct RunSummary {
   std::optional<BedBottomSummary> bed_bottom;  // core/sim/bed_bottom.hpp
   std::optional<TimeStepReport> time_step;
   std::optional<EnergyLedger> energy;
+  // with --stage-times: the wall time of each stage of the vibration steps (core/sim/stage_times.hpp)
+  std::optional<StageTimes> stage_times;
   std::vector<std::string> warnings;
   bool partial = false;                 // stopped before duration_s (guard or interrupt)
   std::string stopped;                  // cause; empty for a complete run

@@ -127,10 +127,19 @@ void Simulation::restart_vibration(double frequency_hz, double amplitude_m) {
 }
 
 void Simulation::step() {
-  if (!world_->state.settled) settle();
-  step_world(*world_);
-  if (world_->state.cycle_blocking.enabled) advance_cycle_blocking(*world_);
+  World& w = *world_;
+  if (!w.state.settled) settle();
+  step_world(w);
+  if (w.state.cycle_blocking.enabled) {
+    StageClock clock(w.time_stages ? &w.stage_times : nullptr);
+    advance_cycle_blocking(w);
+    clock.lap(Stage::diagnostics);
+  }
 }
+
+void Simulation::time_stages(bool on) { world_->time_stages = on; }
+const StageTimes& Simulation::stage_times() const { return world_->stage_times; }
+void Simulation::reset_stage_times() { world_->stage_times = StageTimes{}; }
 
 void Simulation::track_cycles() {
   if (!world_->state.settled) settle();

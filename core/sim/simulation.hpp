@@ -14,6 +14,7 @@
 #include "core/sim/bed.hpp"
 #include "core/sim/cycle_blocking.hpp"
 #include "core/sim/snapshot.hpp"
+#include "core/sim/stage_times.hpp"
 
 namespace sievelab {
 
@@ -130,6 +131,11 @@ class Simulation {
   // One fixed step of dt. Throws StabilityError when a guard trips (NaN, energy growth
   // with no source, overlap beyond the limit, a particle outside the domain).
   void step();
+  // Wall-clock time per stage of the steps from now on (core/sim/stage_times.hpp), summed into
+  // stage_times() until reset; off by default (then a branch per stage). Never changes a result.
+  void time_stages(bool on);
+  const StageTimes& stage_times() const;
+  void reset_stage_times();
   // Steps until time() >= t_s (rounded to whole steps).
   void run_until(double t_s);
 

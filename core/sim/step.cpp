@@ -12,6 +12,9 @@
 // A (core/sim/step_passes.cpp), B and C (core/sim/contact_pass.cpp). Pass C is specialised at
 // compile time on the scene's features (mesh kind, column, planes): what a scene does not have
 // is not in its loop.
+//
+// With World::time_stages, each stage's wall time is summed into World::stage_times
+// (stage_times.hpp) by the thread that runs the step.
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -105,16 +108,23 @@ void rebuild_neighbours(World& w) {
 void compute_forces(World& w, Guard& guard) { contact_forces(w, guard, /*kick=*/false); }
 
 void step_world(World& w) {
+  StageClock clock(w.time_stages ? &w.stage_times : nullptr);
   Guard moved;
   integrate_first_half(w, moved);
   stop_if_not_finite(w, moved);
+  clock.lap(Stage::integration);
   w.state.vibration.advance(w.model.dt_s);  // move the mesh
+  clock.lap(Stage::mesh_motion);
   if (list_is_stale(w, moved)) rebuild_neighbours(w);
+  clock.lap(Stage::neighbour_list);
   Guard forces;
-  contact_forces(w, forces, /*kick=*/true);  // and the second half of the integration
+  contact_forces(w, forces, /*kick=*/true, &clock);  // and the second half of the integration
   stop_if_too_deep(w, forces);
+  clock.lap(Stage::contacts_and_kick);
   advance_clock(w.state);
   record_diagnostics(w, forces);
+  clock.lap(Stage::diagnostics);
+  clock.count_step();
 }
 
 }  // namespace sievelab

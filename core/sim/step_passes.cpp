@@ -116,7 +116,7 @@ void integrate_first_half(World& w, Guard& guard) {
   for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
 }
 
-void contact_forces(World& w, Guard& guard, bool kick) {
+void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
   State& s = w.state;
   VerletList& list = s.neighbours;
   const std::size_t n = s.particles.size();
@@ -136,6 +136,7 @@ void contact_forces(World& w, Guard& guard, bool kick) {
       parts[b] = local;
     });
   }
+  if (clock) clock->lap(Stage::pair_contacts);
   w.pool->run_tasks(blocks, [&](int b) {
     Guard local = parts[b];
     pass(w, pc, b, local);

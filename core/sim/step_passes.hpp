@@ -14,8 +14,9 @@ struct PassConstants;
 void integrate_first_half(World& w, Guard& guard);
 
 // Passes B and C: the contact forces, gravity and, with kick, the second half kick and the
-// sieve's checks; into guard the deepest overlap and whether the sieve has work.
-void contact_forces(World& w, Guard& guard, bool kick);
+// sieve's checks; into guard the deepest overlap and whether the sieve has work. With a
+// clock, the time up to the end of pass B goes to Stage::pair_contacts.
+void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock = nullptr);
 
 // Per list build: the pair constants of every listed pair (core/sim/pair_table.cpp).
 void build_pair_table(World& w);

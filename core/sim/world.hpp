@@ -18,6 +18,7 @@
 #include "core/sim/pair_kernel.hpp"
 #include "core/sim/particles.hpp"
 #include "core/sim/simulation.hpp"
+#include "core/sim/stage_times.hpp"
 #include "core/sim/vibration.hpp"
 #include "core/util/thread_pool.hpp"
 
@@ -131,6 +132,10 @@ class World {
   // Run the generic force pass (every scene feature tested at run time) instead of the one
   // specialised for this scene: the same numbers, for benchmarks of what specialising saves.
   bool generic_step = false;
+  // Wall-clock time per stage of the step, summed while time_stages (stage_times.hpp); never
+  // part of the state (its hash, its file).
+  bool time_stages = false;
+  StageTimes stage_times;
 
  private:
   // The work space (thread pool, neighbour list), the first forces and, for a bed that needs

@@ -153,6 +153,29 @@ TEST(Summary, StoppedRunAndNonFiniteEnergyStayValidJson) {
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
 }
 
+// --stage-times: the mean per step of each stage in microseconds, named as the core names them;
+// null when not asked for.
+TEST(Summary, StageTimesAreMeansPerStepInMicroseconds) {
+  RunSummary s;
+  const fs::path path = temp_file("summary.json");
+  write_summary(path, s);
+  EXPECT_TRUE(nlohmann::json::parse(read_all(path)).at("stage_times").is_null());
+  StageTimes t;
+  t.steps = 4;
+  t[Stage::integration] = 2e-6;       // 0.5 us a step
+  t[Stage::contacts_and_kick] = 8e-6;  // 2 us a step
+  s.stage_times = t;
+  write_summary(path, s);
+  const auto j = nlohmann::json::parse(read_all(path)).at("stage_times");
+  EXPECT_EQ(j["steps"], 4);
+  ASSERT_EQ(j["us_per_step"].size(), static_cast<std::size_t>(kStageCount));
+  for (int k = 0; k < kStageCount; ++k) EXPECT_TRUE(j["us_per_step"].contains(stage_name(static_cast<Stage>(k))));
+  EXPECT_NEAR(j["us_per_step"]["integration"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j["us_per_step"]["contacts_and_kick"].get<double>(), 2.0, 1e-12);
+  EXPECT_EQ(j["us_per_step"]["neighbour_list"].get<double>(), 0.0);
+  EXPECT_NEAR(j["sum_us_per_step"].get<double>(), 2.5, 1e-12);
+}
+
 TEST(Progress, TextShowsTimePercentRatesAndEta) {
   // 1 of 2 simulated seconds in 10 wall seconds: rtf 0.1, 10 more seconds to go
   const std::string text = progress_text({1.0, 2.0, 100000, 10.0});

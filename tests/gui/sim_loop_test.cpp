@@ -268,5 +268,31 @@ TEST(SimLoop, APlayingRunPlaysOnAfterARebuild) {
   EXPECT_GE(f.sim().step_count(), 20u);
 }
 
+// The stage view's numbers: each publication carries the mean time per step of every stage
+// over the steps since the one before, and how many steps that was.
+TEST(SimLoop, APublicationCarriesThePerStageMeansOfItsSteps) {
+  LoopFixture f(gui_test::small_bed(), /*paused=*/true);
+  ASSERT_TRUE(f.loop.start());
+  f.loop.publish();  // the settling steps' means go out here
+  f.queue.push(StepOnce{25});
+  for (int k = 0; k < 25; ++k) ASSERT_TRUE(f.loop.tick().stepped);
+  f.loop.publish();
+  const SimStatus& st = f.loop.status();
+  EXPECT_EQ(st.stage_mean_steps, 25u);
+  double sum_s = 0;
+  for (double s : st.stage_mean_s) {
+    EXPECT_GE(s, 0.0);
+    sum_s += s;
+  }
+  EXPECT_GT(st.stage_mean_s[static_cast<int>(Stage::integration)], 0.0);
+  EXPECT_GT(sum_s, 0.0);
+  // the stages are laps inside Simulation::step: their mean is at most the step's (smoothed
+  // over the same 25 steps and the settling ones before them, so only a loose bound)
+  EXPECT_LT(sum_s, 10 * st.step_wall_s);
+  // no steps since: the means are kept, not zeroed
+  f.loop.publish();
+  EXPECT_EQ(f.loop.status().stage_mean_steps, 25u);
+}
+
 }  // namespace
 }  // namespace sievelab

@@ -2,7 +2,8 @@
 // t = 0.3 s, the window writes its screenshot and quits. The PNG must have the size asked
 // for and show what the window is for: the panels (ImGui's window background where the layout
 // puts them), the bed (pixels of both particle size-class colours in the 3D view) and the
-// residue curve (pixels of the current run's colour along the plot).
+// residue curve (pixels of the current run's colour along the plot). And the colour key shows
+// what the view draws: the plug dwell colour bar in the top view, the red swatch elsewhere.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +96,61 @@ TEST(GuiWindow, ScriptedRunWritesAScreenshotWithPanelsBedAndCurve) {
   EXPECT_GT(blocking_px, static_cast<long>(0.5 * layout.blocking_plot.width()));
   // The scripted run reports where it got to.
   EXPECT_NE(output.find("t = 0.3"), std::string::npos) << output;
+}
+
+// The colour key's corner of the 3D view: bottom left, above the replay bar (overlays.cpp).
+PixelRect key_corner(const WindowLayout& layout) {
+  const PixelRect& v = layout.view3d;
+  return {v.x0, v.y1 - 220, v.x0 + 330, v.y1};
+}
+
+// The strips of a colour bar in the key: ImGui draws 32 of sequential_colour((k + 0.5) / 32),
+// flat, so each is there to within rounding. How many of the 32 are in `rect`.
+int colour_bar_strips_in(const RgbaImage& image, const PixelRect& rect) {
+  int strips = 0;
+  for (int k = 0; k < 32; ++k) {
+    const Eigen::Vector3f c = sequential_colour((k + 0.5f) / 32);
+    const int r = static_cast<int>(std::lround(c.x() * 255)), g = static_cast<int>(std::lround(c.y() * 255)),
+              b = static_cast<int>(std::lround(c.z() * 255));
+    strips += count_in(image, rect, [&](const auto& px) { return equals_rgb(px, r, g, b, 2); }) >= 20;
+  }
+  return strips;
+}
+
+long blocked_red_in(const RgbaImage& image, const PixelRect& rect) {
+  const Eigen::Vector3f c = Palette{}.blocked_aperture;
+  const int r = static_cast<int>(std::lround(c.x() * 255)), g = static_cast<int>(std::lround(c.y() * 255)),
+            b = static_cast<int>(std::lround(c.z() * 255));
+  return count_in(image, rect, [&](const auto& px) { return equals_rgb(px, r, g, b, 2); });
+}
+
+// The top view paints blocked apertures by their plug's dwell (the renderer's dwell map), so
+// its key must show that colour bar, not the red "blocked aperture" swatch of the other views.
+// The small bed at t = 0.3 s has a plug with a dwell (the run is the same bits every time).
+TEST(GuiWindow, TheTopViewsKeyShowsThePlugDwellColourBarAndTheObliqueViewsTheRedSwatch) {
+  if (!have_display()) GTEST_SKIP() << "neither a DISPLAY nor xvfb-run (apt-get install xvfb)";
+  const fs::path dir = fs::path(SIEVELAB_TEST_OUT_DIR) / "window_key";
+  const WindowLayout layout = compute_window_layout(1280, 800);
+  RgbaImage top, oblique;
+  for (const auto& [view, image] : {std::pair<const char*, RgbaImage*>{"top", &top}, {"oblique", &oblique}}) {
+    const fs::path png = dir / (std::string(view) + ".png");
+    fs::remove(png);
+    const WindowRun run = run_window(dir, std::string(kSmallBed) + " --run-for 0.3 --size 1280x800 --view " + view +
+                                              " --screenshot '" + png.string() + "'", std::string(view) + ".log");
+    ASSERT_EQ(run.status, 0) << run.command << "\n" << run.output;
+    ASSERT_TRUE(read_png(png.string(), *image)) << png;
+  }
+  const int top_strips = colour_bar_strips_in(top, key_corner(layout));
+  const long top_red = blocked_red_in(top, key_corner(layout));
+  std::printf("key, top view: %d of 32 colour-bar strips, %ld blocked-red pixels\n", top_strips, top_red);
+  EXPECT_GE(top_strips, 30) << "the dwell colour bar in the top view's key";
+  EXPECT_LT(top_red, 20) << "no red blocked-aperture swatch in the top view's key (a 12 x 12 swatch is 144 px)";
+  // the oblique view draws blocked apertures red: its key has the swatch and no colour bar
+  const int oblique_strips = colour_bar_strips_in(oblique, key_corner(layout));
+  const long oblique_red = blocked_red_in(oblique, key_corner(layout));
+  std::printf("key, oblique view: %d of 32 colour-bar strips, %ld blocked-red pixels\n", oblique_strips, oblique_red);
+  EXPECT_LE(oblique_strips, 2);
+  EXPECT_GE(oblique_red, 100);
 }
 
 }  // namespace
