@@ -309,10 +309,14 @@ void SimulationLoop::sample() {
   next_sample_ = static_cast<std::uint64_t>((sim_->time_s() + 0.5 * dt_s) / scene_.output.every_s) + 1;
 }
 
-// The stage sums since the last publication, as means per step; the sums start again.
+// The stage sums since the last publication, as means per step; the sums start again. An
+// interval of fewer than kStageMeanMinSteps steps (the last steps before a pause, a single
+// step) is added to the next ones instead: the view keeps the means before it meanwhile, and
+// one step, which may be the one that rebuilds the neighbour list, is no mean.
 void SimulationLoop::take_stage_means() {
+  constexpr std::uint64_t kStageMeanMinSteps = 50;
   const StageTimes& t = sim_->stage_times();
-  if (t.steps == 0) return;
+  if (t.steps < kStageMeanMinSteps) return;
   for (int k = 0; k < kStageCount; ++k) status_.stage_mean_s[k] = t.seconds[k] / static_cast<double>(t.steps);
   status_.stage_mean_steps = t.steps;
   sim_->reset_stage_times();

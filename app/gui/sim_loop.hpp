@@ -53,7 +53,8 @@ struct SimStatus {
   // diagnostics sample, and the snapshot copy of a publication.
   double step_wall_s = 0, sample_wall_s = 0, snapshot_wall_s = 0;
   // The step's stages (core/sim/stage_times.hpp): the mean wall time per step of each over the
-  // steps since the publication before (stage_mean_steps of them; kept while none are taken).
+  // steps since the publication before (stage_mean_steps of them, at least 50: fewer are
+  // carried over to the next publication, and the means before them are kept meanwhile).
   std::array<double, kStageCount> stage_mean_s{};
   std::uint64_t stage_mean_steps = 0;
   SettleProgress settle;                 // while settling: how far it has come (core/sim/simulation.hpp)

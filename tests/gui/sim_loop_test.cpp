@@ -269,16 +269,20 @@ TEST(SimLoop, APlayingRunPlaysOnAfterARebuild) {
 }
 
 // The stage view's numbers: each publication carries the mean time per step of every stage
-// over the steps since the one before, and how many steps that was.
+// over the steps since the one before, and how many steps that was; fewer than 50 steps wait
+// for the next publication, the means before them stay.
 TEST(SimLoop, APublicationCarriesThePerStageMeansOfItsSteps) {
   LoopFixture f(gui_test::small_bed(), /*paused=*/true);
   ASSERT_TRUE(f.loop.start());
-  f.loop.publish();  // the settling steps' means go out here
-  f.queue.push(StepOnce{25});
-  for (int k = 0; k < 25; ++k) ASSERT_TRUE(f.loop.tick().stepped);
-  f.loop.publish();
+  f.loop.publish();  // the settling steps' means (if any) go out here
+  const auto step = [&](int n) {
+    f.queue.push(StepOnce{n});
+    for (int k = 0; k < n; ++k) ASSERT_TRUE(f.loop.tick().stepped);
+    f.loop.publish();
+  };
+  step(60);
   const SimStatus& st = f.loop.status();
-  EXPECT_EQ(st.stage_mean_steps, 25u);
+  EXPECT_EQ(st.stage_mean_steps, 60u);
   double sum_s = 0;
   for (double s : st.stage_mean_s) {
     EXPECT_GE(s, 0.0);
@@ -286,12 +290,15 @@ TEST(SimLoop, APublicationCarriesThePerStageMeansOfItsSteps) {
   }
   EXPECT_GT(st.stage_mean_s[static_cast<int>(Stage::integration)], 0.0);
   EXPECT_GT(sum_s, 0.0);
-  // the stages are laps inside Simulation::step: their mean is at most the step's (smoothed
-  // over the same 25 steps and the settling ones before them, so only a loose bound)
+  // the stages are laps inside Simulation::step: their mean is at most the step's (that one
+  // smoothed over the same steps with more weight on the first, so only a loose bound)
   EXPECT_LT(sum_s, 10 * st.step_wall_s);
-  // no steps since: the means are kept, not zeroed
-  f.loop.publish();
-  EXPECT_EQ(f.loop.status().stage_mean_steps, 25u);
+  const auto before = st.stage_mean_s;
+  step(10);  // too few: carried over, the means shown stay
+  EXPECT_EQ(f.loop.status().stage_mean_steps, 60u);
+  EXPECT_EQ(f.loop.status().stage_mean_s, before);
+  step(45);  // with the 10 before: a mean of 55
+  EXPECT_EQ(f.loop.status().stage_mean_steps, 55u);
 }
 
 }  // namespace
