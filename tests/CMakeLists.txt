@@ -23,6 +23,12 @@ function(sievelab_add_test_dir name dir)
 endfunction()
 
 sievelab_add_test_dir(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core sievelab_core)
+# What the ThreadSanitizer stage of .ci/run checks (the thread pool, the step on 1 and 2
+# threads) in an executable of its own: a TSan build then compiles two test files, not all of
+# core_tests. Not in `all` and not registered with ctest: core_tests runs the same tests.
+add_executable(core_thread_tests EXCLUDE_FROM_ALL core/simulation_test.cpp core/thread_pool_test.cpp)
+target_link_libraries(core_thread_tests PRIVATE sievelab_core GTest::gtest GTest::gtest_main)
+sievelab_target_defaults(core_thread_tests)
 if(TARGET sievelab_render)
   sievelab_add_test_dir(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/render sievelab_render sievelab_core)
 endif()
