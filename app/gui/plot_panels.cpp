@@ -29,14 +29,15 @@ struct LegendRow {
 };
 
 // The legend under the plot, off the data: previous runs as one grey entry, then the run in
-// progress, one entry per segment between its live changes (the newest three).
+// progress, one entry per segment between its live changes (the newest three) and the series
+// the plot preset keeps in its legend (the blocking plot's key to its thin and faint lines).
 std::vector<LegendRow> legend_rows(const PlotSpec& spec) {
   std::vector<LegendRow> rows;
   bool previous = false;
   for (const PlotSeries& s : spec.series) previous |= s.previous;
   std::vector<LegendRow> current;
   for (const PlotSeries& s : spec.series)
-    if (!s.previous) current.push_back({s.name, s.colour});
+    if (!s.previous && s.in_legend) current.push_back({s.name, s.colour});
   const std::size_t first = current.size() > 3 ? current.size() - 3 : 0;
   if (previous) rows.push_back({"previous runs", PlotStyle{}.previous});
   rows.insert(rows.end(), current.begin() + static_cast<std::ptrdiff_t>(first), current.end());

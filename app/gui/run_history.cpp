@@ -71,6 +71,13 @@ std::vector<RunCurve> RunHistory::curves() const {
       segment.name = run_label(scene);
       segment.samples.assign(all.begin() + static_cast<std::ptrdiff_t>(begin > 0 ? begin - 1 : 0),
                              all.begin() + static_cast<std::ptrdiff_t>(end));
+      // the periods whose middle lies in the segment: a change lets the period in progress
+      // finish (core/sim/cycle_blocking.hpp), so one period may straddle the mark
+      const double start_t_s = k > 0 ? marks_[k - 1].t_s : -INFINITY;
+      for (const CycleSample& c : current_.cycles) {
+        const double mid_t_s = 0.5 * (c.t_start_s + c.t_end_s);
+        if (mid_t_s >= start_t_s && mid_t_s < end_t_s) segment.cycles.push_back(c);
+      }
       out.push_back(std::move(segment));
     }
     begin = end;

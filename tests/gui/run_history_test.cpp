@@ -100,3 +100,40 @@ TEST(RunHistory, ALiveChangeIsMarkedAndEachSegmentKeepsItsLabel) {
 
 }  // namespace
 }  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+// The blocking plot's period means reach the window: each segment between live changes carries
+// the periods whose middle lies in it, and the plot draws them bold over the sampled curve.
+TEST(RunHistory, EachSegmentCarriesItsPeriodsForTheBoldMeanLine) {
+  RunHistory history;
+  SimFrame f = frame(1, 1, 20);  // samples at 0 .. 0.19 s, F = 28 Hz
+  for (int k = 0; k < 5; ++k) {  // periods of 1/28 s from t = 0
+    CycleSample c;
+    c.cycle = k;
+    c.t_start_s = k / 28.0;
+    c.t_end_s = (k + 1) / 28.0;
+    c.blocked_mean = 0.1 * (k + 1);
+    f.snapshot.cycles.push_back(c);
+  }
+  history.update(f);
+  f.sequence = 2;
+  f.status.vibration_changed_t_s = 0.1;  // a live change at 0.1 s: periods 0-2 before, 3-4 after
+  f.status.scene.vibration.frequency_hz = 40;
+  f.snapshot.t_s = 0.12;
+  history.update(f);
+  const auto curves = history.curves();
+  ASSERT_EQ(curves.size(), 2u);
+  ASSERT_EQ(curves[0].cycles.size(), 3u);
+  ASSERT_EQ(curves[1].cycles.size(), 2u);
+  EXPECT_EQ(curves[1].cycles[0].cycle, 3);
+  // the plot: per segment the faint samples, the thin period maximum and the bold period mean
+  const PlotSpec spec = blocking_time_plot(curves);
+  int bold = 0;
+  for (const PlotSeries& s : spec.series) bold += s.width_scale > 1.5f;
+  EXPECT_EQ(bold, 2);
+}
+
+}  // namespace
+}  // namespace sievelab

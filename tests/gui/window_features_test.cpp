@@ -134,11 +134,13 @@ TEST(GuiWindowKeys, ALiveChangeIsAVerticalLineOnBothPlotsWithALegendEntryPerSegm
   };
   for (const PixelRect& plot : {layout.residue_plot, layout.blocking_plot}) {
     // t = 0.15 s of 0 .. 0.3 s lies mid-way along the plot area: a dark column there that runs
-    // down most of the plot (the axes are at the ends; the grid is light grey)
+    // down most of the plot (the axes are at the ends; the grid is light grey). At 1024x768 the
+    // plot area is about 40 % of the panel (title, axis labels and a legend of up to three rows:
+    // a segment each and the blocking plot's key to its thin and faint lines).
     int best = 0;
     for (int x = static_cast<int>(plot.x0 + 0.3f * plot.width()); x < static_cast<int>(plot.x0 + 0.7f * plot.width()); ++x)
       best = std::max(best, static_cast<int>(count_in(image, {static_cast<float>(x), plot.y0, x + 1.0f, plot.y1}, ink)));
-    EXPECT_GT(best, 0.35 * plot.height()) << "no vertical mark line in the middle of the plot";
+    EXPECT_GT(best, 0.3 * plot.height()) << "no vertical mark line in the middle of the plot";
     // the legend, under the plot: one entry in each segment's colour
     const PixelRect legend{plot.x0, plot.y1 - 50, plot.x0 + 60, plot.y1};
     EXPECT_GT(count_in(image, legend, colour(first)), 30) << "legend entry of the segment before the change";
