@@ -25,12 +25,16 @@ endif()
 #   -Wall -Wextra       warnings, kept clean in GCC and clang;
 #   -ffp-contract=off   determinism: no fused multiply-add contraction, so results do not depend
 #                       on what the compiler chose to fuse (Box2D does the same).
+#   -fno-math-errno     no errno from sqrt and the like (nothing reads it): a square root is then
+#                       one instruction, not a call on the NaN path, and a loop that takes roots
+#                       can be vectorised (core/sim/pair_lanes.cpp). The values are the same:
+#                       IEEE square roots are correctly rounded either way.
 #   precompiled Eigen (SIEVELAB_PCH): every target's sources include it through the core's
 #                       headers, and parsing it is most of a small file's compile time.
 option(SIEVELAB_PCH "precompile the headers every source parses (Eigen; GoogleTest in the tests)" ON)
 function(sievelab_target_defaults)
   foreach(target IN LISTS ARGN)
-    target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off -fno-math-errno)
     if(SIEVELAB_PCH)
       target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <string> <cmath>)
     endif()

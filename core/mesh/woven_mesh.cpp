@@ -17,6 +17,7 @@
 // The closest point is found by Newton-Raphson as in the paper (after Eq. 16), safeguarded.
 #include "core/mesh/woven_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -145,6 +146,20 @@ inline double wire_amplitude_m(const MeshGeometry& g, int axis, int index) {
   return (axis == 0 ? parity : -parity) * g.wave_amplitude_m;
 }
 
+// Whether some wire of [first, last] along `axis` may pass woven_contacts' cheap test, judged
+// with s_est, an estimate of sin(q ck) within kSinEstimateError (see there).
+inline bool any_wire_within(const MeshGeometry& g, int axis, int first, int last, double c_across, double cz,
+                            double s_est, double reach2, double inv_1_plus_slope2) {
+  const double slack_m = kSinEstimateError * g.wave_amplitude_m;
+  const double bound2 = reach2 * (1 + 1e-9);
+  for (int index = first; index <= last; ++index) {
+    const double dy = c_across - (index + 0.5) * g.pitch_m;
+    const double dz = std::max(0.0, std::abs(wire_amplitude_m(g, axis, index) * s_est - cz) - slack_m);
+    if (dy * dy + dz * dz * inv_1_plus_slope2 < bound2) return true;
+  }
+  return false;
+}
+
 // Closest point of wire (axis, index) to c, given sin and cos of q * (c's coordinate along it).
 WovenClosestPoint closest_on_wire(const MeshGeometry& g, int axis, int index, const Vec3& c,
                                   double s0, double c0) {
@@ -159,6 +174,17 @@ WovenClosestPoint closest_on_wire(const MeshGeometry& g, int axis, int index, co
 }
 
 }  // namespace
+
+// x = k pi + t with |t| <= pi/2 (k the nearest integer to x/pi; for |x| <= 1e4 the rounding
+// of k pi is below 1e-12), sin x = (-1)^k sin t, and sin t by its Taylor series to t^11, whose
+// remainder is below (pi/2)^13 / 13! = 5.7e-8 (tests/core/mesh_woven_test.cpp checks the
+// bound against the library's sine).
+double sin_estimate(double x) {
+  const double k = std::floor(x * std::numbers::inv_pi + 0.5);
+  const double t = x - k * std::numbers::pi, t2 = t * t;
+  const double s = t * (1 - t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42 * (1 - t2 / 72 * (1 - t2 / 110)))));
+  return (static_cast<long long>(k) & 1) ? -s : s;
+}
 
 WovenClosestPoint woven_closest_point(const MeshGeometry& g, int axis, int index, const Vec3& c) {
   const double along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
@@ -194,11 +220,19 @@ SIEVELAB_FLATTEN SIEVELAB_CPU_CLONES void woven_contacts(const MeshGeometry& g, 
     const int last = static_cast<int>(std::floor((c_across + reach) / P - 0.5));
     if (first > last) continue;
     const double q_along = g.wave_number_prad * (axis == 0 ? c.x() : c.y());
+    // Cheap rejection before the Newton work: the centre line's height changes by at most
+    // p q |dk| over a distance dk along it, so the squared distance is at least
+    //   dy^2 + (z(ck) - cz)^2 / (1 + p^2 q^2)      (minimise t^2 + (D - p q t)^2 over t).
+    // Nine wires in ten fail it, so it is first made with sin_estimate, |z(ck) - cz| taken
+    // kSinEstimateError p smaller and the bound 1e-9 wider than the rounding of either: an axis
+    // whose wires all fail it then would fail the exact test too, and skips the library's
+    // sine and cosine (in the default scene most of those a step computes); the others go on as
+    // before. (Beyond |q ck| = 1e4 the estimate's bound is not shown: the library decides.)
+    if (std::abs(q_along) <= 1e4 &&
+        !any_wire_within(g, axis, first, last, c_across, c.z(), sin_estimate(q_along), reach2, inv_1_plus_slope2))
+      continue;
     const double s0 = std::sin(q_along), c0 = std::cos(q_along);  // shared by these wires
     for (int index = first; index <= last; ++index) {
-      // Cheap rejection before the Newton work: the centre line's height changes by at most
-      // p q |dk| over a distance dk along it, so the squared distance is at least
-      // dy^2 + (z(ck) - cz)^2 / (1 + p^2 q^2) (minimise t^2 + (D - p q t)^2 over t).
       const double dy = c_across - (index + 0.5) * P;
       const double dz0 = wire_amplitude_m(g, axis, index) * s0 - c.z();
       if (dy * dy + dz0 * dz0 * inv_1_plus_slope2 >= reach2) continue;

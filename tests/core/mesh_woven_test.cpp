@@ -2,10 +2,13 @@
 // brute-force search, the wires touching at every crossing and never interpenetrating.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "core/mesh/mesh.hpp"
+#include "core/mesh/mesh_features.hpp"
 #include "core/mesh/woven_mesh.hpp"
 
 namespace sievelab {
@@ -182,6 +185,64 @@ TEST(WovenMesh, ContactWithOneWireFromAbove) {
   const int m = mesh_contacts(g, c + Vec3(top_axis == 0 ? 2e-4 : 0, top_axis == 1 ? 2e-4 : 0, 0), r, again);
   ASSERT_EQ(m, 1);
   EXPECT_EQ(again[0].feature, out[0].feature);
+}
+
+}  // namespace
+}  // namespace sievelab
+
+namespace sievelab {
+namespace {
+
+// The bound woven_contacts rules wires out with: sin_estimate within kSinEstimateError of the
+// library's sine over the whole range it is used on, at random points and where the range
+// reduction changes its multiple of pi (x near (k + 1/2) pi, the series' worst point).
+TEST(WovenMesh, SinEstimateStaysWithinItsStatedBound) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> u(-1e4, 1e4), v(-1e-9, 1e-9);
+  double worst = 0;
+  for (int trial = 0; trial < 1000000; ++trial) {
+    const double x = u(rng);
+    worst = std::max(worst, std::abs(sin_estimate(x) - std::sin(x)));
+  }
+  for (int k = -3183; k <= 3182; ++k) {
+    const double x = (k + 0.5) * std::numbers::pi + v(rng);
+    worst = std::max(worst, std::abs(sin_estimate(x) - std::sin(x)));
+  }
+  EXPECT_LT(worst, kSinEstimateError);
+  EXPECT_GT(worst, 1e-9);  // the series' truncation, as computed: the check measures something
+}
+
+// The early rejection of whole axes (woven_contacts) must never drop a contact: every
+// wire whose centre line a sphere reaches, found by woven_closest_point wire by wire, is in
+// woven_contacts' list with the same overlap to the bit, and nothing else is, over spheres
+// scattered through the mesh's slab and just above it.
+TEST(WovenMesh, ContactsAreEveryWireTheSphereReaches) {
+  const MeshGeometry g = paper_woven();
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> across(-0.05, 0.05), up(-0.012, 0.012), radius(0.002, 0.0055);
+  int with_contacts = 0, mismatches = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const Vec3 c(across(rng), across(rng), up(rng));
+    const double r = radius(rng), reach = r + 0.5 * g.wire_m;
+    MeshContact list[kMaxMeshContacts];
+    const int listed = mesh_contacts(g, c, r, list);
+    int expected = 0;
+    for (int axis = 0; axis < 2; ++axis)
+      for (int index = -8; index <= 7; ++index) {
+        const WovenClosestPoint w = woven_closest_point(g, axis, index, c);
+        if (w.distance_m >= reach) continue;
+        ++expected;
+        bool found = false;
+        for (int k = 0; k < listed; ++k)
+          found |= list[k].feature == mesh_feature_id(MeshFeatureType::woven_wire, axis, index, 0) &&
+                   list[k].overlap_m == reach - w.distance_m;
+        mismatches += !found;
+      }
+    mismatches += listed != expected;
+    with_contacts += expected > 0;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(with_contacts, 20000);  // the scatter reaches the wires often
 }
 
 }  // namespace
