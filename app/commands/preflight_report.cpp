@@ -10,6 +10,7 @@
 
 #include "app/commands/run_command.hpp"
 #include "core/sim/memory_estimate.hpp"
+#include "core/util/number_text.hpp"
 
 namespace sievelab {
 
@@ -125,16 +126,11 @@ std::string stop_text(const StabilityError& e) {
 std::string auto_time_step_text(const TimeStepReport& ts) {
   if (!ts.dt_auto) return {};
   const TimeStepReport::Auto& a = ts.auto_step;
-  const auto short_number = [](double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", x);
-    return std::string(text);
-  };
-  return "time.dt_s = \"auto\" picked " + short_number(ts.dt_s) + " s (critical step " + short_number(ts.critical_s) +
+  return "time.dt_s = \"auto\" picked " + number_text(ts.dt_s) + " s (critical step " + number_text(ts.critical_s) +
          " s): its worst impact of " + std::to_string(a.kinds) +
-         " kinds of contact (" + a.worst_kind + ") errs by " + short_number(a.restitution_error) + " in restitution, " +
-         short_number(100 * a.duration_error) + "% in duration, " + short_number(a.tangential_error) +
-         " in tangential rebound (" + short_number(100 * a.margin_energy_error) + "% in energy at twice the dt); bound by " +
+         " kinds of contact (" + a.worst_kind + ") errs by " + number_text(a.restitution_error) + " in restitution, " +
+         number_text(100 * a.duration_error) + "% in duration, " + number_text(a.tangential_error) +
+         " in tangential rebound (" + number_text(100 * a.margin_energy_error) + "% in energy at twice the dt); bound by " +
          a.binding + " (" + std::to_string(a.probe_steps) + " impact steps measured)";
 }
 

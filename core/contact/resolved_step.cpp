@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/contact/time_step.hpp"
+#include "core/util/number_text.hpp"
 
 namespace sievelab {
 
@@ -76,17 +76,13 @@ ImpactErrors measure(const std::vector<SceneImpact>& impacts, const std::vector<
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       e.worst_kind = impacts[i].name;
+      e.worst_index = static_cast<int>(i);
     }
   }
   return e;
 }
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(3);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return number_text(x); }
 
 // The first tolerance the errors break, said with its value; "" when they meet all.
 std::string failure(const ImpactErrors& e, double dt_s) {
@@ -125,7 +121,7 @@ ResolvedStep resolved_time_step(const std::vector<SceneImpact>& impacts, double 
       return out;
     }
     out.binding = why;
-    out.failing_kind = out.at_pick.worst_kind;
+    out.failing_kind = out.at_pick.worst_index;
   }
   return out;
 }

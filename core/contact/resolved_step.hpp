@@ -57,6 +57,7 @@ inline constexpr double kMaxStepsPerContact = 1000.0;
 struct SceneImpact {
   std::string name;
   ImpactKind kind;
+  bool on_wall = false;  // a particle on the mesh or a wall (the wall law), else two particles
 };
 
 // The worst over the kinds and phases at one dt (each error as defined above).
@@ -64,6 +65,7 @@ struct ImpactErrors {
   double restitution = 0, duration = 0, tangential = 0;
   double margin_energy = 0, margin_restitution = 0;  // at kMarginFactor dt
   std::string worst_kind;  // the kind nearest its tolerance (or past it)
+  int worst_index = -1;    // its index in the impacts
 };
 
 struct ResolvedStep {
@@ -73,7 +75,7 @@ struct ResolvedStep {
   ImpactErrors at_pick;     // the measured errors at dt_s
   std::string binding;      // why not the next larger candidate: the stability cap, or the
                             // criterion that failed there, with its value and the kind
-  std::string failing_kind; // the kind that failed the last candidate rejected ("" if none)
+  int failing_kind = -1;    // index of the kind that failed the last candidate rejected (-1: none)
   int candidates = 0;       // candidates tried
   long probe_steps = 0;     // impact steps integrated in all (the rule's cost)
 };

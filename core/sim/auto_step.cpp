@@ -8,17 +8,11 @@
 #include "core/contact/time_step.hpp"
 #include "core/mesh/woven_mesh.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/number_text.hpp"
 
 namespace sievelab {
 
 namespace {
-
-std::string mm(double x_m) {
-  std::ostringstream os;
-  os.precision(3);
-  os << 1e3 * x_m << " mm";
-  return os.str();
-}
 
 struct Size {
   double radius_m, mass_kg;
@@ -47,23 +41,23 @@ bool has_flat_wall(const Model& m) {
 std::vector<SceneImpact> scene_impacts(const Model& m, const Particles& p, double v_mps) {
   const std::vector<Size> s = sizes(m, p);
   std::vector<SceneImpact> out;
-  auto add = [&](const std::string& name, const ContactLaw& law, double r_eff, double m_eff) {
-    out.push_back({name, ImpactKind{law, r_eff, m_eff, v_mps, v_mps}});
+  auto add = [&](const std::string& name, bool on_wall, double r_eff, double m_eff) {
+    out.push_back({name, ImpactKind{on_wall ? m.wall_law : m.particle_law, r_eff, m_eff, v_mps, v_mps}, on_wall});
   };
   for (std::size_t a = 0; a < s.size(); ++a)
     for (std::size_t b = a; b < s.size(); ++b)
-      add(mm(2 * s[a].radius_m) + " on " + mm(2 * s[b].radius_m), m.particle_law,
+      add(mm_text(2 * s[a].radius_m) + " on " + mm_text(2 * s[b].radius_m), false,
           s[a].radius_m * s[b].radius_m / (s[a].radius_m + s[b].radius_m),
           s[a].mass_kg * s[b].mass_kg / (s[a].mass_kg + s[b].mass_kg));
   for (const Size& z : s) {
-    const std::string d = mm(2 * z.radius_m);
+    const std::string d = mm_text(2 * z.radius_m);
     if (m.mesh.kind == MeshKind::woven)
-      add(d + " on a wire of the mesh", m.wall_law, sphere_wire_hertz_radius_m(z.radius_m, 0.5 * m.mesh.wire_m), z.mass_kg);
+      add(d + " on a wire of the mesh", true, sphere_wire_hertz_radius_m(z.radius_m, 0.5 * m.mesh.wire_m), z.mass_kg);
     if (m.mesh.kind == MeshKind::bead) {
       const double rb = 0.5 * m.mesh.bead_diameter_m;
-      add(d + " on a bead of the mesh", m.wall_law, z.radius_m * rb / (z.radius_m + rb), z.mass_kg);
+      add(d + " on a bead of the mesh", true, z.radius_m * rb / (z.radius_m + rb), z.mass_kg);
     }
-    if (has_flat_wall(m)) add(d + " on a flat wall", m.wall_law, z.radius_m, z.mass_kg);
+    if (has_flat_wall(m)) add(d + " on a flat wall", true, z.radius_m, z.mass_kg);
   }
   return out;
 }
@@ -84,7 +78,7 @@ void pick_auto_time_step(const Model& m, const Particles& p, TimeStepReport& ts,
   a.probe_steps = pick.probe_steps;
   ts.dt_s = pick.dt_s;
   if (pick.resolved) return;
-  const bool on_wall = pick.failing_kind.find(" on a ") != std::string::npos;
+  const bool on_wall = pick.failing_kind >= 0 && impacts[static_cast<std::size_t>(pick.failing_kind)].on_wall;
   const ContactLaw& law = on_wall ? m.wall_law : m.particle_law;
   const std::string key = law.alpha > 0 ? (on_wall ? "contact.restitution_wall" : "contact.restitution_particle") : "time.dt_s";
   std::ostringstream os;

@@ -11,18 +11,14 @@
 #include "core/sim/auto_step.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/world.hpp"
+#include "core/util/number_text.hpp"
 
 namespace sievelab {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(3);
-  os << x;
-  return os.str();
-}
-std::string mm(double x_m) { return num(1e3 * x_m) + " mm"; }
+std::string num(double x) { return number_text(x); }
+std::string mm(double x_m) { return mm_text(x_m); }
 std::string percent(double f) { return num(100 * f) + "%"; }
 
 // A "nice" value (1, 2 or 5 x 10^k) at or above x.
