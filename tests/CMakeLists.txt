@@ -29,6 +29,12 @@ sievelab_add_test_dir(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core sievelab_core)
 add_executable(core_thread_tests EXCLUDE_FROM_ALL core/simulation_test.cpp core/thread_pool_test.cpp)
 target_link_libraries(core_thread_tests PRIVATE sievelab_core GTest::gtest GTest::gtest_main)
 sievelab_target_defaults(core_thread_tests)
+# The step's pinned hashes alone (tests/core/step_test.cpp), for the core-only stage of .ci/run:
+# there they run in a build without the CPU clones and without sanitizers, which checks the
+# portable code's bits in seconds rather than the minutes they take under ASan.
+add_executable(core_hash_tests EXCLUDE_FROM_ALL core/step_test.cpp)
+target_link_libraries(core_hash_tests PRIVATE sievelab_core GTest::gtest GTest::gtest_main)
+sievelab_target_defaults(core_hash_tests)
 if(TARGET sievelab_render)
   sievelab_add_test_dir(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/render sievelab_render sievelab_core)
 endif()
