@@ -30,16 +30,68 @@ endif()
 #                       can be vectorised (core/sim/pair_lanes.cpp). The values are the same:
 #                       IEEE square roots are correctly rounded either way.
 #   precompiled Eigen (SIEVELAB_PCH): every target's sources include it through the core's
-#                       headers, and parsing it is most of a small file's compile time.
+#                       headers, and parsing it is most of a small file's compile time
+#                       (sievelab_precompile_headers below).
 option(SIEVELAB_PCH "precompile the headers every source parses (Eigen; GoogleTest in the tests)" ON)
 function(sievelab_target_defaults)
   foreach(target IN LISTS ARGN)
     target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off -fno-math-errno)
-    if(SIEVELAB_PCH)
-      target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <string> <cmath>)
+    set_property(GLOBAL APPEND PROPERTY SIEVELAB_PCH_TARGETS ${target})
+  endforeach()
+endfunction()
+# The tests' targets: where the sources and the build are, and GoogleTest precompiled too (all
+# with the same definitions, so that they can share one PCH).
+function(sievelab_test_defaults)
+  sievelab_target_defaults(${ARGN})
+  foreach(target IN LISTS ARGN)
+    target_compile_definitions(${target} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY SIEVELAB_PCH_TEST_TARGETS ${ARGN})
+endfunction()
+# Run once every target exists (deferred to the end of this file): with GCC, one precompiled
+# header per kind of target instead of one per target. GCC takes a PCH only where the flags
+# that shape its code match (-fPIC among them), so the kinds are: position-independent or not,
+# the Python module (hidden visibility) apart, test or not; the first target of a kind makes the
+# PCH and the others reuse it (a release build makes 4 instead of 15: half a minute of CPU on
+# two cores). clang refuses a PCH made with other flags outright, so there each target makes
+# its own.
+function(sievelab_precompile_headers)
+  if(NOT SIEVELAB_PCH)
+    return()
+  endif()
+  get_property(targets GLOBAL PROPERTY SIEVELAB_PCH_TARGETS)
+  get_property(tests GLOBAL PROPERTY SIEVELAB_PCH_TEST_TARGETS)
+  set(common <Eigen/Core> <Eigen/Geometry> <vector> <string> <cmath>)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    get_target_property(pic ${target} POSITION_INDEPENDENT_CODE)
+    if(type STREQUAL "MODULE_LIBRARY")
+      set(kind module)
+    elseif(pic)
+      set(kind pic)
+    else()
+      set(kind plain)
+    endif()
+    set(headers ${common})
+    if(target IN_LIST tests)
+      string(APPEND kind _test)
+      list(APPEND headers <gtest/gtest.h>)
+    endif()
+    # a target left out of `all` makes its own: reusing would make the owner's whole target
+    # part of its build
+    get_target_property(aside ${target} EXCLUDE_FROM_ALL)
+    if(aside)
+      target_precompile_headers(${target} PRIVATE ${headers})
+    elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND DEFINED pch_owner_${kind})
+      target_precompile_headers(${target} REUSE_FROM ${pch_owner_${kind}})
+    else()
+      target_precompile_headers(${target} PRIVATE ${headers})
+      set(pch_owner_${kind} ${target})
     endif()
   endforeach()
 endfunction()
+cmake_language(DEFER CALL sievelab_precompile_headers)
 # Wider vectors for the whole build (-march). The results stay bit for bit those of the portable
 # build: no contraction and no reassociation either way, and libm picks its code path at run
 # time whatever the flags. Without it the hot loops still get them (SIEVELAB_CPU_CLONES below).

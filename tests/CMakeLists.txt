@@ -10,12 +10,7 @@ function(sievelab_add_test_dir name dir)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  sievelab_target_defaults(${name})
-  if(SIEVELAB_PCH)
-    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
-  endif()
-  target_compile_definitions(${name} PRIVATE SIEVELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SIEVELAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  sievelab_test_defaults(${name})
   # runs of the executable a test starts keep their settled beds in the build tree, not in the
   # user's cache (app/cache/bed_cache.hpp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
@@ -28,13 +23,13 @@ sievelab_add_test_dir(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core sievelab_core)
 # core_tests. Not in `all` and not registered with ctest: core_tests runs the same tests.
 add_executable(core_thread_tests EXCLUDE_FROM_ALL core/simulation_test.cpp core/thread_pool_test.cpp)
 target_link_libraries(core_thread_tests PRIVATE sievelab_core GTest::gtest GTest::gtest_main)
-sievelab_target_defaults(core_thread_tests)
+sievelab_test_defaults(core_thread_tests)
 # The step's pinned hashes alone (tests/core/step_test.cpp), for the core-only stage of .ci/run:
 # there they run in a build without the CPU clones and without sanitizers, which checks the
 # portable code's bits in seconds rather than the minutes they take under ASan.
 add_executable(core_hash_tests EXCLUDE_FROM_ALL core/step_test.cpp)
 target_link_libraries(core_hash_tests PRIVATE sievelab_core GTest::gtest GTest::gtest_main)
-sievelab_target_defaults(core_hash_tests)
+sievelab_test_defaults(core_hash_tests)
 if(TARGET sievelab_render)
   sievelab_add_test_dir(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/render sievelab_render sievelab_core)
 endif()

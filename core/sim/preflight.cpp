@@ -193,7 +193,7 @@ void note_size_classes(World& w) {
   const Particles& p = w.state.particles;
   if (!m.scene.particle.empty()) return;
   if (w.state.small_initial == 0)
-    w.state.warnings.push_back("no small particles: the residue has no denominator and is written as 0");
+    w.state.warnings.emplace_back("no small particles: the residue has no denominator and is written as 0");
   if (m.mesh.kind == MeshKind::floor || m.mesh.kind == MeshKind::none) return;
   const double passing = m.passing_diameter_m;
   double large_min = 1e300, small_max = 0;

@@ -28,4 +28,4 @@ add_test(NAME gui_window_features COMMAND gui_window_test --gtest_filter=GuiWind
 add_test(NAME gui_window_replay COMMAND gui_window_test --gtest_filter=GuiWindowReplay.*)
 set_tests_properties(gui_window gui_window_features gui_window_replay PROPERTIES LABELS gui TIMEOUT 900
                      ENVIRONMENT "SIEVELAB_BED_CACHE=${CMAKE_CURRENT_BINARY_DIR}/gui_window_bed_cache")
-sievelab_target_defaults(gui_tests gui_handoff_stress gui_window_test)
+sievelab_test_defaults(gui_tests gui_handoff_stress gui_window_test)

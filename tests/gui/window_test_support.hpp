@@ -16,7 +16,9 @@
 namespace sievelab::window_test {
 
 inline bool on_path(const char* program) {
-  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+  std::string command = "command -v ";
+  command.append(program).append(" >/dev/null 2>&1");
+  return std::system(command.c_str()) == 0;
 }
 
 // A display to run the window on: the session's, or xvfb-run's.
