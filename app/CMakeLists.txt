@@ -13,7 +13,7 @@ endif()
 # libFuzzer builds instrument the parser (this folder's code) for coverage; clang only.
 if(SIEVELAB_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "SIEVELAB_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+    message(FATAL_ERROR "SIEVELAB_BUILD_FUZZ needs clang (CC=clang-16 CXX=clang++-16, from scripts/install-deps.sh --ci)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
