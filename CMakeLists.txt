@@ -27,7 +27,7 @@ endif()
 #                       on what the compiler chose to fuse (Box2D does the same).
 #   -fno-math-errno     no errno from sqrt and the like (nothing reads it): a square root is then
 #                       one instruction, not a call on the NaN path, and a loop that takes roots
-#                       can be vectorised (core/sim/pair_lanes.cpp). The values are the same:
+#                       can be vectorised. The values are the same:
 #                       IEEE square roots are correctly rounded either way.
 #   precompiled Eigen (SIEVELAB_PCH): every target's sources include it through the core's
 #                       headers, and parsing it is most of a small file's compile time

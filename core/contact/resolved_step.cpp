@@ -82,21 +82,19 @@ ImpactErrors measure(const std::vector<SceneImpact>& impacts, const std::vector<
   return e;
 }
 
-std::string num(double x) { return number_text(x); }
-
 // The first tolerance the errors break, said with its value; "" when they meet all.
 std::string failure(const ImpactErrors& e, double dt_s) {
-  const std::string at = " for " + e.worst_kind + " at " + num(dt_s) + " s";
+  const std::string at = " for " + e.worst_kind + " at " + number_text(dt_s) + " s";
   if (!(e.restitution <= kRestitutionTolerance))
-    return "restitution error " + num(e.restitution) + " > " + num(kRestitutionTolerance) + at;
+    return "restitution error " + number_text(e.restitution) + " > " + number_text(kRestitutionTolerance) + at;
   if (!(e.duration <= kDurationTolerance))
-    return "contact duration error " + num(100 * e.duration) + "% > " + num(100 * kDurationTolerance) + "%" + at;
+    return "contact duration error " + number_text(100 * e.duration) + "% > " + number_text(100 * kDurationTolerance) + "%" + at;
   if (!(e.tangential <= kTangentialTolerance))
-    return "tangential rebound error " + num(e.tangential) + " > " + num(kTangentialTolerance) + at;
+    return "tangential rebound error " + number_text(e.tangential) + " > " + number_text(kTangentialTolerance) + at;
   if (!(e.margin_energy <= kMarginEnergy && e.margin_restitution <= kMarginFactor * kRestitutionTolerance))
-    return "stability margin: at " + num(kMarginFactor * dt_s) + " s the impact's energy error is " +
-           num(100 * e.margin_energy) + "% (limit " + num(100 * kMarginEnergy) + "%) and its restitution error " +
-           num(e.margin_restitution) + " (limit " + num(kMarginFactor * kRestitutionTolerance) + ")" + at;
+    return "stability margin: at " + number_text(kMarginFactor * dt_s) + " s the impact's energy error is " +
+           number_text(100 * e.margin_energy) + "% (limit " + number_text(100 * kMarginEnergy) + "%) and its restitution error " +
+           number_text(e.margin_restitution) + " (limit " + number_text(kMarginFactor * kRestitutionTolerance) + ")" + at;
   return {};
 }
 
@@ -109,7 +107,7 @@ ResolvedStep resolved_time_step(const std::vector<SceneImpact>& impacts, double 
   for (const SceneImpact& i : impacts) shortest_s = std::min(shortest_s, elastic_duration_s(i.kind));
   const std::vector<Reference> refs = references(impacts, out.probe_steps);
   const double floor_s = shortest_s / kMaxStepsPerContact;
-  out.binding = "stability: " + num(kRayleighFraction) + " T_Rayleigh = " + num(stability_cap_s) + " s";
+  out.binding = "stability: " + number_text(kRayleighFraction) + " T_Rayleigh = " + number_text(stability_cap_s) + " s";
   for (double dt = round_time_step_at_or_below(stability_cap_s); dt >= floor_s;
        dt = round_time_step_at_or_below(dt * (1 - 1e-9))) {
     ++out.candidates;

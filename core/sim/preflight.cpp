@@ -17,9 +17,7 @@ namespace sievelab {
 
 namespace {
 
-std::string num(double x) { return number_text(x); }
-std::string mm(double x_m) { return mm_text(x_m); }
-std::string percent(double f) { return num(100 * f) + "%"; }
+std::string percent(double f) { return number_text(100 * f) + "%"; }
 
 // A "nice" value (1, 2 or 5 x 10^k) at or above x.
 double nice_above(double x) {
@@ -81,7 +79,7 @@ void pair_overlaps(const World& w, Overlaps& out) {
       const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       o.release_mps = release_speed(w.model.particle_law.e_star_pa, r_eff, m_eff, rsum - dist);
       if (!out.keep(o.ratio, o.release_mps)) continue;
-      o.what = "place their centres at least " + mm(rsum) + " apart (they are " + mm(dist) + " apart)";
+      o.what = "place their centres at least " + mm_text(rsum) + " apart (they are " + mm_text(dist) + " apart)";
       out.beyond.push_back(o);
     }
   }
@@ -100,7 +98,7 @@ void wall_overlaps(const World& w, Overlaps& out) {
       o.ratio = overlap / r;
       o.release_mps = release_speed(m.wall_law.e_star_pa, r_eff, p.mass[i], overlap);
       if (!out.keep(o.ratio, o.release_mps)) return;
-      o.what = wall + "; move it " + mm(overlap) + " away from it";
+      o.what = wall + "; move it " + mm_text(overlap) + " away from it";
       out.beyond.push_back(o);
     };
     if (m.column) {
@@ -109,8 +107,8 @@ void wall_overlaps(const World& w, Overlaps& out) {
         Overlap o;
         o.i = i;
         o.ratio = 1e300;
-        o.what = "its centre lies outside the column (" + mm(rho) + " from the axis, the column's radius is " +
-                 mm(m.column_radius_m) + ")";
+        o.what = "its centre lies outside the column (" + mm_text(rho) + " from the axis, the column's radius is " +
+                 mm_text(m.column_radius_m) + ")";
         if (out.keep(o.ratio, o.release_mps)) out.beyond.push_back(o);
       } else {
         add(rho + r - m.column_radius_m, r, "the column's wall");
@@ -202,12 +200,12 @@ void note_size_classes(World& w) {
     else small_max = std::max(small_max, 2 * p.radius[i]);
   }
   if (large_min <= passing * (1 + 1e-9))
-    w.state.warnings.push_back("large particles of " + mm(large_min) + " are not larger than the widest sphere an "
-                               "aperture passes (" + mm(passing) + "): they can pass it (at zero overlap when equal) "
+    w.state.warnings.push_back("large particles of " + mm_text(large_min) + " are not larger than the widest sphere an "
+                               "aperture passes (" + mm_text(passing) + "): they can pass it (at zero overlap when equal) "
                                "and are then counted as leaked large particles");
   if (small_max >= passing && w.state.small_initial > 0)
-    w.state.warnings.push_back("small particles of " + mm(small_max) + " cannot pass an aperture (the widest sphere "
-                               "it passes is " + mm(passing) + "): the residue stays 1");
+    w.state.warnings.push_back("small particles of " + mm_text(small_max) + " cannot pass an aperture (the widest sphere "
+                               "it passes is " + mm_text(passing) + "): the residue stays 1");
 }
 
 // Stage 0. A bed that settles falls onto the closed shutter: with too little gravity it cannot
@@ -222,12 +220,12 @@ void check_settling_possible(const World& w) {
   if (fall_s < kSettleMaxS) return;
   const double g_min = 2 * z_top / (kSettleMaxS * kSettleMaxS);
   std::ostringstream os;
-  os << "gravity.g_mps2 = " << num(g) << " m/s2 with particles.settle = true: the generated bed settles by "
-     << "falling onto the closed shutter, and its top (" << mm(z_top) << " up) ";
-  if (g > 0) os << "would take " << num(fall_s) << " s to fall, beyond the " << num(kSettleMaxS) << " s settling may take";
+  os << "gravity.g_mps2 = " << number_text(g) << " m/s2 with particles.settle = true: the generated bed settles by "
+     << "falling onto the closed shutter, and its top (" << mm_text(z_top) << " up) ";
+  if (g > 0) os << "would take " << number_text(fall_s) << " s to fall, beyond the " << number_text(kSettleMaxS) << " s settling may take";
   else os << "never falls without gravity";
   os << "; set particles.settle = false to start the bed as placed (unsettled), or gravity.g_mps2 of at least "
-     << num(nice_above(4 * g_min)) << " (9.81 on Earth)";
+     << number_text(nice_above(4 * g_min)) << " (9.81 on Earth)";
   throw SceneError("gravity.g_mps2", os.str());
 }
 
@@ -281,11 +279,11 @@ void check_release_resolved(World& w, const SimulationOptions& options, double r
     return;
   }
   std::ostringstream os;
-  os << "the overlaps of the particles as placed release up to " << num(release_mps)
-     << " m/s; at " << num(v_mps) << " m/s the shortest Hertz contact lasts " << num(step.hertz_contact_s)
-     << " s, too short for time.dt_s = " << num(m.dt_s) << " s (" << kStepsPerContact
+  os << "the overlaps of the particles as placed release up to " << number_text(release_mps)
+     << " m/s; at " << number_text(v_mps) << " m/s the shortest Hertz contact lasts " << number_text(step.hertz_contact_s)
+     << " s, too short for time.dt_s = " << number_text(m.dt_s) << " s (" << kStepsPerContact
      << " steps per contact, and the dashpot resolved); a safe choice is time.dt_s = "
-     << num(auto_time_step_s(step.critical_s)) << ", or place the particles without overlap";
+     << number_text(auto_time_step_s(step.critical_s)) << ", or place the particles without overlap";
   if (!options.allow_unstable) throw StabilityError(os.str() + ", or pass --allow-unstable", 0, -1);
   w.state.warnings.push_back("running with an unstable time step: " + os.str());
 }
@@ -303,19 +301,19 @@ void check_stiffness(World& w, const SimulationOptions& options, double v_mps, d
   const std::string key = "material.youngs_modulus_pa";
   const double modulus = m.scene.material.youngs_modulus_pa;
   std::ostringstream os;
-  os << key << " = " << num(modulus) << " Pa";
-  if (worst.on_wall && !m.scene.wall.rigid) os << " (wall.youngs_modulus_pa = " << num(m.scene.wall.youngs_modulus_pa) << " Pa)";
-  os << " is too soft for this scene's impacts: a " << mm(worst.diameter_m)
-     << " particle meeting " << worst.partner << " at " << num(v_mps)
+  os << key << " = " << number_text(modulus) << " Pa";
+  if (worst.on_wall && !m.scene.wall.rigid) os << " (wall.youngs_modulus_pa = " << number_text(m.scene.wall.youngs_modulus_pa) << " Pa)";
+  os << " is too soft for this scene's impacts: a " << mm_text(worst.diameter_m)
+     << " particle meeting " << worst.partner << " at " << number_text(v_mps)
      << " m/s (the largest impact speed expected: the fall from the top of the bed plus twice the mesh's "
         "peak speed 2 pi F A";
-  if (release_mps > 0) os << ", plus " << num(release_mps) << " m/s from the initial overlaps";
-  os << ") would overlap by " << mm(worst.overlap_m) << ", " << percent(worst.ratio)
+  if (release_mps > 0) os << ", plus " << number_text(release_mps) << " m/s from the initial overlaps";
+  os << ") would overlap by " << mm_text(worst.overlap_m) << ", " << percent(worst.ratio)
      << " of its radius, beyond the overlap guard (" << percent(limit) << ", a run stops there). " << key << " = "
-     << num(nice_above(modulus * modulus_factor));
+     << number_text(nice_above(modulus * modulus_factor));
   if (!m.scene.wall.rigid)
-    os << " and wall.youngs_modulus_pa = " << num(nice_above(m.scene.wall.youngs_modulus_pa * modulus_factor));
-  os << ", or impacts below " << num(v_ok) << " m/s (a smaller vibration.amplitude_m or frequency_hz), "
+    os << " and wall.youngs_modulus_pa = " << number_text(nice_above(m.scene.wall.youngs_modulus_pa * modulus_factor));
+  os << ", or impacts below " << number_text(v_ok) << " m/s (a smaller vibration.amplitude_m or frequency_hz), "
      << "would keep it within " << percent(target);
   if (!options.allow_unstable) throw SceneError(key, os.str() + "; or pass --allow-unstable to run it anyway");
   w.state.warnings.push_back("contacts deeper than the overlap guard expected: " + os.str());
@@ -353,7 +351,7 @@ std::string state_fault(const World& w) {
   const Model& m = w.model;
   const Particles& p = w.state.particles;
   const auto at = [&](std::size_t i) {
-    return "particle id " + std::to_string(p.id[i]) + " at (" + num(p.x[i]) + ", " + num(p.y[i]) + ", " + num(p.z[i]) + ") m";
+    return "particle id " + std::to_string(p.id[i]) + " at (" + number_text(p.x[i]) + ", " + number_text(p.y[i]) + ", " + number_text(p.z[i]) + ") m";
   };
   const double v_limit = m.time_step.impact_speed_mps;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -363,8 +361,8 @@ std::string state_fault(const World& w) {
       return at(i) + ": a position or velocity is not finite";
     if (!(p.z[i] < m.domain_top_m && p.z[i] > m.domain_bottom_m)) return at(i) + ": outside the domain";
     if (!(v2 <= v_limit * v_limit))
-      return at(i) + ": moves at " + num(std::sqrt(v2)) + " m/s, faster than any impact the scene expects (" +
-             num(v_limit) + " m/s)";
+      return at(i) + ": moves at " + number_text(std::sqrt(v2)) + " m/s, faster than any impact the scene expects (" +
+             number_text(v_limit) + " m/s)";
   }
   Overlaps overlaps;
   overlaps.limit = m.overlap_limit;
