@@ -24,6 +24,8 @@ add_library(sievelab_app_lib STATIC
   # scene files: the schema of keys, the reader and writer, consistency, presets
   scene/scene_keys.cpp
   scene/toml_guard.cpp
+  scene/entry_split.cpp
+  scene/scene_reader.cpp
   scene/scene_file.cpp
   scene/scene_writer.cpp
   scene/scene_consistency.cpp

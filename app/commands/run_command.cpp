@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <malloc.h>
 #include <optional>
 
 #include "app/cache/bed_cache.hpp"
@@ -310,7 +311,12 @@ bool vibrate_and_save(Run& run, RunOutputs& csv, ProgressReporter& progress) {
   summary.sim_time_s = sim.time_s();
   const std::vector<Sample> curve = sim.snapshot().curve;
   const std::vector<CycleSample> cycles = sim.cycles();
-  run.sim.reset();  // the bed's memory goes before the plots load the GL stack (frame_hook.hpp)
+  // The bed's memory goes before the plots load the GL stack (frame_hook.hpp: ~105 MB under
+  // llvmpipe, most of it libLLVM's pages): the world, the state's scene text, and the freed heap
+  // itself, which glibc would otherwise keep for the next allocation (malloc_trim).
+  run.sim.reset();
+  std::string().swap(run.identity);
+  ::malloc_trim(0);
   std::string plot_error;
   record_outputs(run.dir, {"residue.png", "blocking.png", "rel_velocity.png"});
   if (!write_run_plots(curve, cycles, scene.time.duration_s, run.dir.string(), legend, &plot_error) && !plot_error.empty())

@@ -20,7 +20,9 @@ std::string scene_identity(const Scene& scene) {
   // past its first end (--set time.duration_s=...)
   Scene physics = scene;
   physics.time.duration_s = TimeSection{}.duration_s;
-  return scene_to_toml(physics);
+  std::string text = scene_to_toml(physics);
+  text.shrink_to_fit();  // held for the whole run: a large bed's text is tens of MB
+  return text;
 }
 
 void check_resumable(const fs::path& dir) {

@@ -1,7 +1,9 @@
 // libFuzzer target for the scene parser. Input: TOML text, optionally followed by a NUL byte
 // and newline-separated --set arguments. Properties checked on every input:
 //   - the loader either returns a scene or throws SceneFileError (nothing else escapes, no crash);
-//   - a scene it accepts survives save -> load unchanged (the saved text is a fixed point).
+//   - a scene it accepts survives save -> load unchanged (the saved text is a fixed point);
+//   - the text read with its [[particle]] entries in batches (app/scene/entry_split.hpp) is
+//     accepted or refused as the whole text is, with the same scene or the same message.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "app/scene/scene_file.hpp"
+#include "app/scene/scene_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);
@@ -23,12 +26,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
     }
   }
+  const auto outcome = [&](bool in_batches, sievelab::Scene* scene) -> std::string {
+    try {
+      sievelab::Scene s = in_batches ? sievelab::load_scene_text(text, "fuzz.toml", sets).scene
+                                     : sievelab::load_scene_text_whole(text, "fuzz.toml", sets).scene;
+      if (scene) *scene = s;
+      return "accepted: " + sievelab::scene_to_toml(s);
+    } catch (const sievelab::SceneFileError& e) {
+      return std::string("refused: ") + e.what();  // refused with a message: fine
+    }
+  };
   sievelab::Scene scene;
-  try {
-    scene = sievelab::load_scene_text(text, "fuzz.toml", sets).scene;
-  } catch (const sievelab::SceneFileError&) {
-    return 0;  // refused with a message: fine
-  }
+  const std::string read = outcome(true, &scene);
+  if (read != outcome(false, nullptr)) std::abort();
+  if (read.rfind("refused", 0) == 0) return 0;
   const std::string saved = sievelab::scene_to_toml(scene);
   try {
     if (sievelab::scene_to_toml(sievelab::load_scene_text(saved, "saved.toml").scene) != saved) std::abort();

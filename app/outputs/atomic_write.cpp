@@ -41,6 +41,37 @@ int create_temporary(const fs::path& target, fs::path& tmp, mode_t mode) {
   throw WriteError(write_failure_text(tmp, EEXIST));
 }
 
+// The temporary written piece by piece (the first refusal stops the writing), flushed to disk,
+// renamed over path; a failure removes the temporary and throws WriteError.
+void write_pieces_atomically(const fs::path& path, bool executable,
+                             const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
+  fs::path tmp;
+  const int fd = create_temporary(path, tmp, executable ? 0777 : 0666);
+  bool written = true;
+  int write_errno = 0;
+  try {
+    produce([&](std::string_view piece) {
+      if (written && !write_all(fd, piece)) written = false, write_errno = errno;
+    });
+  } catch (...) {  // the producer's own failure: no temporary left behind
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (written && ::fsync(fd) != 0) written = false, write_errno = errno;
+  const bool closed = ::close(fd) == 0;
+  const int close_errno = errno;
+  if (!written || !closed) {
+    ::unlink(tmp.c_str());
+    throw WriteError(write_failure_text(path, !written ? write_errno : close_errno));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {  // replaces a link at path, never its target
+    const int rename_errno = errno;
+    ::unlink(tmp.c_str());
+    throw WriteError(write_failure_text(path, rename_errno));
+  }
+}
+
 }  // namespace
 
 std::string write_failure_text(const fs::path& path, int error) {
@@ -56,21 +87,12 @@ std::string write_failure_text(const fs::path& path, int error) {
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes, bool executable) {
-  fs::path tmp;
-  const int fd = create_temporary(path, tmp, executable ? 0777 : 0666);
-  const bool written = write_all(fd, bytes) && ::fsync(fd) == 0;
-  const int write_errno = errno;
-  const bool closed = ::close(fd) == 0;
-  const int close_errno = errno;
-  if (!written || !closed) {
-    ::unlink(tmp.c_str());
-    throw WriteError(write_failure_text(path, !written ? write_errno : close_errno));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {  // replaces a link at path, never its target
-    const int rename_errno = errno;
-    ::unlink(tmp.c_str());
-    throw WriteError(write_failure_text(path, rename_errno));
-  }
+  write_pieces_atomically(path, executable, [&](const std::function<void(std::string_view)>& sink) { sink(bytes); });
+}
+
+void write_file_atomically(const fs::path& path,
+                           const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
+  write_pieces_atomically(path, false, produce);
 }
 
 bool is_temporary_of(const std::string& name, const std::string& target) {

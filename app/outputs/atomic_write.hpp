@@ -8,6 +8,7 @@
 // the device", EFBIG: "file too large", EDQUOT: "disk quota exceeded").
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,6 +27,10 @@ std::string write_failure_text(const std::filesystem::path& path, int error);
 // PATH written whole or not at all (see the file's head); the file gets mode 0666 & ~umask,
 // or the executable bits too when executable. Throws WriteError.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes, bool executable = false);
+// The same for bytes that `produce` hands to its sink piece by piece (a large state file is not
+// held whole in memory); after a refused write the rest of the pieces are not written.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(const std::function<void(std::string_view)>&)>& produce);
 
 // Whether name is a temporary of write_file_atomically for target (TARGET.tmp.PID.N): a
 // killed process leaves them behind, the next writer holding the folder's lock removes them.

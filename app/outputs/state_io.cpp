@@ -11,7 +11,7 @@
 namespace sievelab {
 
 void save_state_file(const Simulation& sim, const std::filesystem::path& path, const std::string& scene_text) {
-  write_file_atomically(path, sim.save_state_bytes(scene_text));
+  write_file_atomically(path, [&](const ByteSink& sink) { sim.save_state(scene_text, sink); });
 }
 
 void load_state_file(Simulation& sim, const std::filesystem::path& path, const std::string& scene_text) {

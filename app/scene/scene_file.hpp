@@ -4,8 +4,10 @@
 // SceneFileError naming the key, where it was written (file:line, or the --set argument),
 // and what is allowed; no run starts (exit status 2).
 #pragma once
+#include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -36,7 +38,13 @@ class SceneFileError : public std::runtime_error {
 struct LoadedScene {
   Scene scene;
   std::string source;                         // the file's path (or the name given to the text)
-  std::map<std::string, SceneOrigin> origins;  // every key that was written, and where
+  std::map<std::string, SceneOrigin> origins;  // every key that was written, and where, but:
+  // the lines of each [[particle]] and [[plane]] entry's keys, in particle_entry_keys() /
+  // plane_entry_keys() order (0: not written); a map entry per key would be most of the memory
+  // of a large bed's scene (84,400 spheres: ~70 MB).
+  std::vector<std::array<int, 4>> particle_lines, plane_lines;
+  // Where a written key was written: origins, or an entry's key ("particle[12].diameter_m").
+  std::optional<SceneOrigin> origin(const std::string& key) const;
   // "scene.toml:12" for a written key; "scene.toml (time.dt_s not set: default)" otherwise.
   // Lets the CLI place an error of the core (SceneError names a key) in the file.
   std::string where(const std::string& key) const;

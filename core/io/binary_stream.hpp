@@ -4,8 +4,10 @@
 #pragma once
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -17,28 +19,52 @@ class StateFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Where a writer's bytes go, in order, piece by piece.
+using ByteSink = std::function<void(std::string_view)>;
+
+// Collects the bytes (bytes()), or hands them to a sink as they come: in pieces of about
+// kPieceBytes, a large vector as it is, the rest at flush(). A sink keeps a large state from
+// being held whole in memory beside the world it describes.
 class ByteWriter {
  public:
+  static constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
+
+  ByteWriter() = default;
+  explicit ByteWriter(ByteSink sink) : sink_(std::move(sink)) {}
+
   template <class T>
   void put(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* c = reinterpret_cast<const char*>(&v);
-    bytes_.insert(bytes_.end(), c, c + sizeof(T));
+    put_bytes(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T, class A>
   void put_vec(const std::vector<T, A>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(v.size());
-    const auto* c = reinterpret_cast<const char*>(v.data());
-    bytes_.insert(bytes_.end(), c, c + v.size() * sizeof(T));
+    put_bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void put_string(const std::string& s) {
     put<std::uint64_t>(s.size());
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
+    put_bytes(s.data(), s.size());
   }
   const std::vector<char>& bytes() const { return bytes_; }
+  void flush() {
+    if (sink_ && !bytes_.empty()) sink_(std::string_view(bytes_.data(), bytes_.size()));
+    bytes_.clear();
+  }
 
  private:
+  void put_bytes(const char* c, std::size_t n) {
+    if (sink_ && n >= kPieceBytes) {
+      flush();
+      sink_(std::string_view(c, n));
+      return;
+    }
+    bytes_.insert(bytes_.end(), c, c + n);
+    if (sink_ && bytes_.size() >= kPieceBytes) flush();
+  }
+
+  ByteSink sink_;
   std::vector<char> bytes_;
 };
 

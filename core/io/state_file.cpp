@@ -106,10 +106,9 @@ Sample get_sample(ByteReader& in) {
   return s;
 }
 
-std::vector<char> payload_of(const World& w, const std::string& scene_text) {
+void put_payload(const World& w, const std::string& scene_text, ByteWriter& out) {
   const State& s = w.state;
   const Particles& p = s.particles;
-  ByteWriter out;
   out.put_string(scene_text);
   out.put(w.model.dt_s);
   out.put(w.model.scene.vibration.frequency_hz);
@@ -124,15 +123,14 @@ std::vector<char> payload_of(const World& w, const std::string& scene_text) {
   const VerletList& l = s.neighbours;
   out.put(l.skin_m);
   out.put(l.builds);
-  std::vector<SavedPair> pairs(l.pairs());
+  out.put<std::uint64_t>(l.pairs());  // a vector of SavedPair, put one by one
   for (std::size_t k = 0; k < l.pairs(); ++k) {
-    SavedPair& sp = pairs[k];
-    sp = SavedPair{};
+    SavedPair sp{};
     sp.key = pair_key(p.id[l.owner[k]], p.id[l.partner[k]]);
     std::memcpy(sp.xi, &l.xi[3 * k], sizeof sp.xi);
     sp.touching = l.touching[k];
+    out.put(sp);
   }
-  out.put_vec(pairs);
   put_vibration(out, s.vibration);
   out.put<std::uint8_t>(s.shutter_closed);
   out.put<std::uint8_t>(s.settled);
@@ -149,7 +147,6 @@ std::vector<char> payload_of(const World& w, const std::string& scene_text) {
   for (const std::string& t : s.warnings) out.put_string(t);
   out.put_vec(w.elastic);  // the energy ledger's elastic term as of the last force pass
   put_cycle_section(out, s);
-  return out.bytes();
 }
 
 Saved parse_payload(ByteReader& in) {
@@ -278,18 +275,32 @@ std::string scene_text_differences(const std::string& saved, const std::string& 
   return out;
 }
 
-std::string state_bytes(const World& w, const std::string& scene_text) {
-  const std::vector<char> payload = payload_of(w, scene_text);
+void write_state(const World& w, const std::string& scene_text, const ByteSink& sink) {
+  // Two passes over the world, the first for the payload's size and checksum that the header
+  // gives before it: the state is never held whole beside the world.
   Fnv h;
-  h.bytes(payload.data(), payload.size());
+  std::uint64_t size = 0;
+  ByteWriter measure([&](std::string_view piece) {
+    h.bytes(piece.data(), piece.size());
+    size += piece.size();
+  });
+  put_payload(w, scene_text, measure);
+  measure.flush();
   ByteWriter head;
   for (char c : kMagic) head.put(c);
   head.put(kStateFormatVersion);
   head.put(kByteOrderMark);
-  head.put<std::uint64_t>(payload.size());
+  head.put(size);
   head.put(h.get());
-  std::string bytes(head.bytes().begin(), head.bytes().end());
-  bytes.append(payload.data(), payload.size());
+  sink(std::string_view(head.bytes().data(), head.bytes().size()));
+  ByteWriter out(sink);
+  put_payload(w, scene_text, out);
+  out.flush();
+}
+
+std::string state_bytes(const World& w, const std::string& scene_text) {
+  std::string bytes;
+  write_state(w, scene_text, [&](std::string_view piece) { bytes.append(piece); });
   return bytes;
 }
 

@@ -31,6 +31,9 @@ inline constexpr std::uint32_t kStateFormatVersion = 2;  // 2: the plug history 
 // scene_text identifies the scene (the CLI gives the resolved scene as TOML); loading compares
 // it line by line.
 std::string state_bytes(const World& w, const std::string& scene_text);
+// The same bytes handed to sink in order, piece by piece (a large state is then never held
+// whole in memory: an 84,400-sphere state is ~75 MB).
+void write_state(const World& w, const std::string& scene_text, const ByteSink& sink);
 
 // Replaces w's state by the one in bytes. w must be built from the same scene (its model is
 // kept). where names the bytes' origin in messages ("state file OUT/state.bin"). Throws

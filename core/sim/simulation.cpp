@@ -231,6 +231,9 @@ std::uint64_t Simulation::state_hash() const {
 std::string Simulation::save_state_bytes(const std::string& scene_text) const {
   return state_bytes(*world_, scene_text);
 }
+void Simulation::save_state(const std::string& scene_text, const ByteSink& sink) const {
+  write_state(*world_, scene_text, sink);
+}
 void Simulation::load_state_bytes(std::string_view bytes, const std::string& scene_text, const std::string& where) {
   read_state_bytes(*world_, bytes, scene_text, where);
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/binary_stream.hpp"
 #include "core/model/scene.hpp"
 #include "core/sim/bed.hpp"
 #include "core/sim/cycle_blocking.hpp"
@@ -189,6 +190,7 @@ class Simulation {
   // another text is refused. load_state_bytes needs a Simulation built from the same scene and
   // throws StateFileError (state unchanged then); where names the bytes' origin in messages.
   std::string save_state_bytes(const std::string& scene_text) const;
+  void save_state(const std::string& scene_text, const ByteSink& sink) const;  // the same, in pieces
   void load_state_bytes(std::string_view bytes, const std::string& scene_text, const std::string& where = "state");
 
   // Per-particle state (ids, positions, velocities, angular velocities), for particles.csv

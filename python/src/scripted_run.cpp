@@ -14,8 +14,7 @@ namespace {
 // A SceneError of the core (a key the physics cannot run as given) placed in the scene as the CLI
 // places it: "scene.toml:12: particles.small_count: ...".
 [[noreturn]] void throw_placed(const LoadedScene& loaded, const SceneError& e) {
-  const auto it = loaded.origins.find(e.key());
-  const SceneOrigin origin = it != loaded.origins.end() ? it->second : SceneOrigin{loaded.source, 0};
+  const SceneOrigin origin = loaded.origin(e.key()).value_or(SceneOrigin{loaded.source, 0});
   throw SceneFileError(loaded.where(e.key()) + ": " + e.key() + ": " + e.what(), e.key(), origin);
 }
 

@@ -38,6 +38,29 @@ int entries(const fs::path& dir) {
   return n;
 }
 
+// While it lives, files may not grow past `bytes` (ulimit -f): a write past it fails with EFBIG
+// (SIGXFSZ ignored, as a shell's ulimit leaves it for a process that handles it).
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGXFSZ, &ignore, &signal_before_);
+    getrlimit(RLIMIT_FSIZE, &limit_before_);
+    rlimit small = limit_before_;
+    small.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &small);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &limit_before_);
+    sigaction(SIGXFSZ, &signal_before_, nullptr);
+  }
+
+ private:
+  struct sigaction signal_before_ {};
+  rlimit limit_before_{};
+};
+
 TEST(OutputStream, AFullDeviceIsNamedWithItsCause) {
   OutputStream out("/dev/full", OutputStream::Mode::append);
   out.write("a row\n");
@@ -52,24 +75,47 @@ TEST(OutputStream, AFullDeviceIsNamedWithItsCause) {
 TEST(AtomicWrite, AFileTooLargeLeavesTheOldFileAndNoTemporary) {
   const fs::path dir = fresh_dir("too_large");
   write_file_atomically(dir / "state.bin", "old");
-  struct sigaction ignore {}, before {};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGXFSZ, &ignore, &before);
-  rlimit saved{};
-  getrlimit(RLIMIT_FSIZE, &saved);
-  rlimit small = saved;
-  small.rlim_cur = 1000;
-  setrlimit(RLIMIT_FSIZE, &small);
   std::string message;
   try {
+    const FileSizeLimit limit(1000);
     write_file_atomically(dir / "state.bin", std::string(5000, 'x'));
   } catch (const WriteError& e) {
     message = e.what();
   }
-  setrlimit(RLIMIT_FSIZE, &saved);
-  sigaction(SIGXFSZ, &before, nullptr);
   EXPECT_NE(message.find("state.bin: file too large"), std::string::npos) << message;
   EXPECT_EQ(read_all(dir / "state.bin"), "old");
+  EXPECT_EQ(entries(dir), 1) << "a temporary was left behind";
+}
+
+// Written in pieces (a state file): the pieces in order, or, once the file system refuses one,
+// nothing of the rest, the old file kept and no temporary left.
+TEST(AtomicWrite, PiecesAreWrittenInOrderOrNotAtAll) {
+  const fs::path dir = fresh_dir("pieces");
+  write_file_atomically(dir / "state.bin", [](const auto& sink) {
+    for (const char* piece : {"one ", "two ", "three"}) sink(piece);
+  });
+  EXPECT_EQ(read_all(dir / "state.bin"), "one two three");
+  std::string message;
+  int offered = 0;
+  try {
+    const FileSizeLimit limit(1000);
+    write_file_atomically(dir / "state.bin", [&](const auto& sink) {
+      for (int k = 0; k < 10; ++k, ++offered) sink(std::string(600, 'x'));
+    });
+  } catch (const WriteError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(offered, 10);  // the producer runs to its end; the writes after the refusal are skipped
+  EXPECT_NE(message.find("state.bin: file too large"), std::string::npos) << message;
+  EXPECT_EQ(read_all(dir / "state.bin"), "one two three");
+  EXPECT_EQ(entries(dir), 1) << "a temporary was left behind";
+  // a producer that fails itself leaves no temporary either
+  EXPECT_THROW(write_file_atomically(dir / "state.bin", [](const auto& sink) {
+                 sink("half");
+                 throw std::runtime_error("the producer failed");
+               }),
+               std::runtime_error);
+  EXPECT_EQ(read_all(dir / "state.bin"), "one two three");
   EXPECT_EQ(entries(dir), 1) << "a temporary was left behind";
 }
 

@@ -96,6 +96,47 @@ TEST(StateFile, DefaultWovenBedContinuesBitwiseOnTwoThreads) {
   EXPECT_EQ(resumed.energy().residual_j(), run.energy().residual_j());
 }
 
+// A writer handing its bytes to a sink gives the bytes it would collect, in pieces of about
+// kPieceBytes (a large vector in one piece of its own).
+TEST(ByteWriter, PiecesToASinkAreTheCollectedBytes) {
+  std::string pieces;
+  std::vector<std::size_t> sizes;
+  ByteWriter collect, sink([&](std::string_view piece) {
+    pieces.append(piece);
+    sizes.push_back(piece.size());
+  });
+  const std::vector<double> large(3 * ByteWriter::kPieceBytes / sizeof(double), 0.25);
+  for (ByteWriter* w : {&collect, &sink}) {
+    for (std::uint32_t k = 0; k < 300000; ++k) w->put(k);  // 1.2 MB of small values
+    w->put_vec(large);
+    w->put_string("the end");
+  }
+  sink.flush();
+  EXPECT_EQ(pieces, std::string(collect.bytes().begin(), collect.bytes().end()));
+  ASSERT_EQ(sizes.size(), 4u);  // 1 MB, the rest before the vector, the vector, the tail
+  EXPECT_EQ(sizes[0], ByteWriter::kPieceBytes);
+  EXPECT_EQ(sizes[2], large.size() * sizeof(double));
+}
+
+// A state larger than a piece (a 3 MB scene text) written in pieces loads back: the header's
+// size and checksum, computed in a pass of their own, are the payload's.
+TEST(StateFile, AStateWrittenInPiecesLoadsBack) {
+  Simulation sim(woven_bed(), SimulationOptions{1, false});
+  sim.run_until(0.002);
+  const std::string text = kSceneText + std::string("# ") + std::string(3 << 20, 'x') + "\n";
+  std::string bytes;
+  int count = 0;
+  sim.save_state(text, [&](std::string_view piece) {
+    bytes.append(piece);
+    ++count;
+  });
+  EXPECT_GE(count, 3);  // the header, the text, the rest
+  EXPECT_EQ(bytes, sim.save_state_bytes(text));
+  Simulation loaded(woven_bed(), SimulationOptions{1, false});
+  loaded.load_state_bytes(bytes, text);
+  EXPECT_EQ(loaded.state_hash(), sim.state_hash());
+}
+
 // Every refusal leaves the simulation as it was and says what is wrong.
 void expect_refused(const std::string& bytes, const std::string& scene_text, const std::string& says) {
   Simulation sim(woven_bed(), SimulationOptions{1, false});
