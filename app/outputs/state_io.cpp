@@ -1,7 +1,6 @@
 #include "app/outputs/state_io.hpp"
 
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "app/outputs/atomic_write.hpp"
@@ -19,9 +18,12 @@ void load_state_file(Simulation& sim, const std::filesystem::path& path, const s
   if (!std::filesystem::is_regular_file(path, ec))
     throw StateFileError("no state file " + path.string() + " (a run writes it at its end, on Ctrl-C and at "
                          "each checkpoint)");
+  // read straight into a string of the file's size (a large bed's state is tens of MB: no
+  // growth by doubling, no second copy)
   std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.eof() && in.fail()) throw StateFileError("cannot read the state file " + path.string());
+  std::string bytes(std::filesystem::file_size(path, ec), '\0');
+  if (ec || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw StateFileError("cannot read the state file " + path.string());
   sim.load_state_bytes(bytes, scene_text, "state file " + path.string());
 }
 
