@@ -237,8 +237,10 @@ if wants 5; then
   # MB = 10^6 bytes (/usr/bin/time reports KiB)
   summary_line 5 "$(awk -v a="$big" 'BEGIN { print a * 1024 / 1e6 }')" "<" 150 \
     "run at 84,400 spheres: peak RSS $(awk -v a="$big" 'BEGIN { printf "%.1f MB (%.1f MiB)", a * 1024 / 1e6, a / 1024 }')"
-  summary_line 5 "$per" "<" 1 \
-    "increment from 844 to 84,400: ${per} KiB per particle (the runs; the probe's: ${per_probe})"
+  # the verdict on the simulator's own increment: both runs now peak in the plots' GL stack, a
+  # fixed ~105 MB that hides what the bed adds
+  summary_line 5 "$per_probe" "<" 1 \
+    "increment from 844 to 84,400: ${per_probe} KiB per particle (the simulator, the probe; the runs' peaks: ${per})"
   echo "5  peak RSS: run default $(cat "$work/mem.run.rss") KiB, with frames $(cat "$work/mem.frames.rss") KiB, check $(cat "$work/mem.check.rss") KiB, the woven bed's run at 844 ${small} KiB, at 84,400 ${big} KiB (check of that file alone $(cat "$work/mem.check.x100.rss") KiB; the probe at 84,400 $(cat "$work/mem.probe.x100.rss") KiB)" >> "$work/summary.txt"
   block_end
 fi
