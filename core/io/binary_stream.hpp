@@ -48,8 +48,9 @@ class ByteWriter {
     put_bytes(s.data(), s.size());
   }
   const std::vector<char>& bytes() const { return bytes_; }
-  void flush() {
-    if (sink_ && !bytes_.empty()) sink_(std::string_view(bytes_.data(), bytes_.size()));
+  void flush() {  // (a writer without a sink keeps its bytes)
+    if (!sink_ || bytes_.empty()) return;
+    sink_(std::string_view(bytes_.data(), bytes_.size()));
     bytes_.clear();
   }
 

@@ -112,6 +112,7 @@ TEST(ByteWriter, PiecesToASinkAreTheCollectedBytes) {
     w->put_string("the end");
   }
   sink.flush();
+  collect.flush();  // a writer without a sink keeps its bytes
   EXPECT_EQ(pieces, std::string(collect.bytes().begin(), collect.bytes().end()));
   ASSERT_EQ(sizes.size(), 4u);  // 1 MB, the rest before the vector, the vector, the tail
   EXPECT_EQ(sizes[0], ByteWriter::kPieceBytes);
