@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "app/outputs/atomic_write.hpp"
+#include "app/outputs/file_bytes.hpp"
 #include "core/io/binary_stream.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -18,13 +19,9 @@ void load_state_file(Simulation& sim, const std::filesystem::path& path, const s
   if (!std::filesystem::is_regular_file(path, ec))
     throw StateFileError("no state file " + path.string() + " (a run writes it at its end, on Ctrl-C and at "
                          "each checkpoint)");
-  // read straight into a string of the file's size (a large bed's state is tens of MB: no
-  // growth by doubling, no second copy)
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes(std::filesystem::file_size(path, ec), '\0');
-  if (ec || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
-    throw StateFileError("cannot read the state file " + path.string());
-  sim.load_state_bytes(bytes, scene_text, "state file " + path.string());
+  const std::optional<std::string> bytes = read_file_bytes(path);
+  if (!bytes) throw StateFileError("cannot read the state file " + path.string());
+  sim.load_state_bytes(*bytes, scene_text, "state file " + path.string());
 }
 
 }  // namespace sievelab

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <fstream>
 
+#include "app/outputs/file_bytes.hpp"
 #include "app/scene/entry_split.hpp"
 #include "app/scene/scene_keys.hpp"
 #include "app/scene/scene_reader.hpp"
@@ -96,10 +97,6 @@ bool read_in_batches(std::string_view text, SceneReader& reader, const std::stri
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 LoadedScene load(std::string_view text, const std::string& source, const std::vector<std::string>& overrides,
                  bool in_batches) {
   std::optional<SceneReader> reader(std::in_place, source);
@@ -129,14 +126,11 @@ LoadedScene load_scene_text_whole(std::string_view toml_text, const std::string&
 LoadedScene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const std::string source = path.string();
   std::error_code ec;
-  std::ifstream file(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path, ec) || !file)
+  if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path))
     throw SceneFileError(source + ": no such scene file", "", SceneOrigin{source, 0});
-  // read straight into one string: a large bed's file is held once, not in a stream and a copy
-  std::string text(std::filesystem::file_size(path, ec), '\0');
-  if (ec || !file.read(text.data(), static_cast<std::streamsize>(text.size())))
-    throw SceneFileError(source + ": cannot read the scene file", "", SceneOrigin{source, 0});
-  return load_scene_text(text, source, overrides);
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw SceneFileError(source + ": cannot read the scene file", "", SceneOrigin{source, 0});
+  return load_scene_text(*text, source, overrides);
 }
 
 }  // namespace sievelab
