@@ -119,6 +119,11 @@ if(SIEVELAB_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+  # every program of an ASan build carries the runtime defaults of cmake/asan_default_options.cpp
+  if(SIEVELAB_SANITIZE MATCHES "address")
+    add_library(sievelab_asan_defaults OBJECT cmake/asan_default_options.cpp)
+    link_libraries(sievelab_asan_defaults)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
