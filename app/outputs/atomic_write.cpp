@@ -43,22 +43,27 @@ int create_temporary(const fs::path& target, fs::path& tmp, mode_t mode) {
 
 // The temporary written piece by piece (the first refusal stops the writing), flushed to disk,
 // renamed over path; a failure removes the temporary and throws WriteError.
-void write_pieces_atomically(const fs::path& path, bool executable,
-                             const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
+void write_pieces_atomically(const fs::path& path, bool executable, const std::function<void(const ByteSink&)>& produce) {
   fs::path tmp;
   const int fd = create_temporary(path, tmp, executable ? 0777 : 0666);
   bool written = true;
   int write_errno = 0;
   try {
     produce([&](std::string_view piece) {
-      if (written && !write_all(fd, piece)) written = false, write_errno = errno;
+      if (written && !write_all(fd, piece)) {
+        written = false;
+        write_errno = errno;
+      }
     });
   } catch (...) {  // the producer's own failure: no temporary left behind
     ::close(fd);
     ::unlink(tmp.c_str());
     throw;
   }
-  if (written && ::fsync(fd) != 0) written = false, write_errno = errno;
+  if (written && ::fsync(fd) != 0) {
+    written = false;
+    write_errno = errno;
+  }
   const bool closed = ::close(fd) == 0;
   const int close_errno = errno;
   if (!written || !closed) {
@@ -87,11 +92,10 @@ std::string write_failure_text(const fs::path& path, int error) {
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes, bool executable) {
-  write_pieces_atomically(path, executable, [&](const std::function<void(std::string_view)>& sink) { sink(bytes); });
+  write_pieces_atomically(path, executable, [&](const ByteSink& sink) { sink(bytes); });
 }
 
-void write_file_atomically(const fs::path& path,
-                           const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
+void write_file_atomically(const fs::path& path, const std::function<void(const ByteSink&)>& produce) {
   write_pieces_atomically(path, false, produce);
 }
 

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/binary_stream.hpp"  // ByteSink
+
 namespace sievelab {
 
 class WriteError : public std::runtime_error {
@@ -29,8 +31,7 @@ std::string write_failure_text(const std::filesystem::path& path, int error);
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes, bool executable = false);
 // The same for bytes that `produce` hands to its sink piece by piece (a large state file is not
 // held whole in memory); after a refused write the rest of the pieces are not written.
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(const std::function<void(std::string_view)>&)>& produce);
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce);
 
 // Whether name is a temporary of write_file_atomically for target (TARGET.tmp.PID.N): a
 // killed process leaves them behind, the next writer holding the folder's lock removes them.

@@ -10,7 +10,7 @@ bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 enum class Header { none, entry, other, not_cut };
 
-// What the line [begin, end) is, given the depth of open arrays before it.
+// What the line is as a table header (asked only of lines outside any array).
 Header classify(std::string_view line, std::string_view name) {
   std::size_t i = 0;
   while (i < line.size() && blank(line[i])) ++i;

@@ -3,7 +3,6 @@
 // (app/scene/scene_reader.hpp); and where a key was written.
 #include "app/scene/scene_file.hpp"
 
-#include <algorithm>
 #include <array>
 #include <charconv>
 #include <fstream>
@@ -34,9 +33,9 @@ std::optional<SceneOrigin> LoadedScene::origin(const std::string& key) const {
   if (std::from_chars(digits.data(), digits.data() + digits.size(), i).ptr != digits.data() + digits.size() ||
       digits.empty() || i >= lines.size())
     return std::nullopt;
-  const auto k = std::find_if(keys.begin(), keys.end(), [&](const EntryKey& e) { return e.name == name; });
-  if (k == keys.end() || lines[i][static_cast<std::size_t>(k - keys.begin())] == 0) return std::nullopt;
-  return SceneOrigin{source, lines[i][static_cast<std::size_t>(k - keys.begin())]};
+  const std::size_t k = entry_key_index(keys, name);
+  if (k == keys.size() || lines[i][k] == 0) return std::nullopt;
+  return SceneOrigin{source, lines[i][k]};
 }
 
 std::string LoadedScene::where(const std::string& key) const {
@@ -51,29 +50,26 @@ namespace {
   throw SceneFileError(at.describe() + ": TOML syntax error: " + restore_toml_text(e.description()), "", at);
 }
 
-// The text as one document: a problem of the text or of its TOML is thrown here, with its line.
-void read_whole(std::string_view text, SceneReader& reader, const std::string& source) {
+// Text through the guard and toml++: a problem of the text or of its TOML is thrown, with its line.
+toml::table parse_text(std::string_view text, const std::string& source) {
   std::string protected_text;
   if (const auto problem = protect_toml_text(text, protected_text)) {
     const SceneOrigin at{source, problem->line};
     throw SceneFileError(at.describe() + ": " + problem->what, "", at);
   }
-  toml::table root;
   try {
-    root = toml::parse(protected_text, source);
+    return toml::parse(protected_text, source);
   } catch (const toml::parse_error& e) {
     syntax_error(e, source);
   }
-  reader.read_root(root);
 }
 
-// One piece of the text through the guard and toml++; nullopt where either refuses it.
+// One piece of the text, parse_text's table or nullopt where it refuses the piece (the whole
+// text then gives the message).
 std::optional<toml::table> parse_piece(std::string_view piece, const std::string& source) {
-  std::string protected_text;
-  if (protect_toml_text(piece, protected_text)) return std::nullopt;
   try {
-    return toml::parse(protected_text, source);
-  } catch (const toml::parse_error&) {
+    return parse_text(piece, source);
+  } catch (const SceneFileError&) {
     return std::nullopt;
   }
 }
@@ -102,7 +98,7 @@ LoadedScene load(std::string_view text, const std::string& source, const std::ve
   std::optional<SceneReader> reader(std::in_place, source);
   if (!in_batches || !read_in_batches(text, *reader, source)) {
     reader.emplace(source);  // what a refused batch left half read goes
-    read_whole(text, *reader, source);
+    reader->read_root(parse_text(text, source));
   }
   for (const std::string& arg : overrides) reader->read_override(arg);
   LoadedScene loaded = reader->finish();

@@ -181,6 +181,12 @@ std::string describe_allowed(const SceneKey& key) {
   return {};
 }
 
+std::size_t entry_key_index(const std::vector<EntryKey>& keys, std::string_view name) {
+  std::size_t k = 0;
+  while (k < keys.size() && keys[k].name != name) ++k;
+  return k;
+}
+
 const std::vector<EntryKey>& particle_entry_keys() {
   static const std::vector<EntryKey> keys{
       {"position_m", true, {-100, 100}, "m"},

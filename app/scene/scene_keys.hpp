@@ -65,6 +65,8 @@ struct EntryKey {
 const std::vector<EntryKey>& particle_entry_keys();
 const std::vector<EntryKey>& plane_entry_keys();
 std::string describe_allowed(const EntryKey& key);
+// The index of the key called `name` in `keys`, or keys.size() when there is none.
+std::size_t entry_key_index(const std::vector<EntryKey>& keys, std::string_view name);
 
 // Levenshtein distance (insert, delete, substitute all cost 1).
 std::size_t edit_distance(std::string_view a, std::string_view b);

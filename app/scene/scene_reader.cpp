@@ -277,18 +277,18 @@ class SceneReader::Impl {
       for (auto&& [k, v] : table) {
         const std::string name(k.str());
         present.insert(name);
-        const auto key = std::find_if(keys.begin(), keys.end(), [&](const EntryKey& e) { return e.name == name; });
+        const std::size_t key = entry_key_index(keys, name);
         const SceneOrigin key_at = written_at(k.source());
-        if (key == keys.end()) {
+        if (key == keys.size()) {
           std::vector<std::string> names;
           for (const EntryKey& e : keys) names.push_back(e.name);
           fail(key_at, prefix + "." + name, prefix + "." + name + ": unknown key" + did_you_mean(name, names));
           continue;
         }
         const SceneOrigin value_at = written_at(v.source());
-        if (auto read = read_entry_value(*key, v, prefix + "." + name, value_at)) {
+        if (auto read = read_entry_value(keys[key], v, prefix + "." + name, value_at)) {
           values[name] = *read;
-          lines[i][static_cast<std::size_t>(key - keys.begin())] = value_at.line;
+          lines[i][key] = value_at.line;
         }
       }
       // Position and size (point and normal) are what a particle (plane) is; no default for them.
