@@ -29,11 +29,18 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
+  // Solo: the caller runs every task itself and the workers, left without jobs, go to sleep
+  // after their spin, leaving their cores to other programs (the window's renderer while it
+  // draws a frame). Results do not change: they never depend on which thread runs a task. Set
+  // by the thread that runs the jobs, between two of them.
+  void set_solo(bool on) { solo_ = on; }
+  bool solo() const { return solo_; }
+
   // Calls body(task) once for every task in [0, tasks), on whichever thread claims it (see the
   // file's head); returns when all are done.
   template <class F>
   void run_tasks(int tasks, F&& body) {
-    if (workers_.empty() || tasks <= 1 || tasks > kMaxTasks) {
+    if (workers_.empty() || solo_ || tasks <= 1 || tasks > kMaxTasks) {
       for (int t = 0; t < tasks; ++t) body(t);
       return;
     }
@@ -75,6 +82,7 @@ class ThreadPool {
   void worker_loop(int me);
 
   std::vector<std::thread> workers_;
+  bool solo_ = false;
   Trampoline fn_ = nullptr;  // of the current job: written before the job's flags are cleared
   void* ctx_ = nullptr;
   std::uint32_t job_ = 0;    // the caller's job number (the caller alone writes it)

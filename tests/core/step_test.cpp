@@ -61,6 +61,18 @@ TEST(PinnedHash, Bead) { expect_pinned(test::small_bed(MeshKind::bead), kBead); 
 TEST(PinnedHash, Floor) { expect_pinned(test::small_bed(MeshKind::floor), kFloor); }
 TEST(PinnedHash, PlaneWithoutMesh) { expect_pinned(pinned_bed_on_planes(), kPlanes); }
 
+// The window runs some steps on one thread (while it draws a frame) and the rest on all of
+// them (Simulation::set_solo_stepping): switching back and forth keeps the bits.
+TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
+  Simulation sim(test::small_bed(MeshKind::woven), SimulationOptions{2, false});
+  sim.settle();
+  for (int k = 0; k < kSteps; ++k) {
+    sim.set_solo_stepping(k / 7 % 2 == 1);
+    sim.step();
+  }
+  EXPECT_EQ(hex(sim.state_hash()), kWoven);
+}
+
 // The generic pass is the yardstick of the specialised ones: the same numbers in the same
 // order, so the same pinned hash.
 TEST(GenericPass, SameBitsAsTheWovenPass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::woven), 1, true)), kWoven); }

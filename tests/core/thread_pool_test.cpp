@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <numeric>
+#include <thread>
 #include <vector>
 
 namespace sievelab {
@@ -36,6 +38,32 @@ TEST(ThreadPool, RunsEveryTaskOnce) {
       for (int t = 0; t < tasks; ++t) ASSERT_EQ(hits[static_cast<std::size_t>(t)].load(), 200) << "tasks " << tasks << " t " << t;
     }
   }
+}
+
+// Solo: every task runs on the caller's thread, none on a worker, until solo is off again;
+// then the workers take tasks again (a sleeping worker is woken by the next job).
+TEST(ThreadPool, SoloRunsEveryTaskOnTheCaller) {
+  ThreadPool pool(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> on_worker{0};
+  pool.set_solo(true);
+  for (int round = 0; round < 200; ++round)
+    pool.run_tasks(8, [&](int) {
+      if (std::this_thread::get_id() != caller) on_worker.fetch_add(1, std::memory_order_relaxed);
+    });
+  EXPECT_EQ(on_worker.load(), 0);
+  pool.set_solo(false);
+  std::atomic<int> hits{0};
+  // a worker that has gone to sleep takes part again once woken: within some hundreds of jobs
+  // of 64 tasks each (each task long enough, 20 us, for a woken worker to claim some)
+  for (int round = 0; round < 500 && on_worker.load() == 0; ++round)
+    pool.run_tasks(64, [&](int) {
+      hits.fetch_add(1, std::memory_order_relaxed);
+      if (std::this_thread::get_id() != caller) on_worker.fetch_add(1, std::memory_order_relaxed);
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    });
+  EXPECT_GT(on_worker.load(), 0);
+  EXPECT_EQ(hits.load() % 64, 0);
 }
 
 // A pool destroyed right after it is made (its workers may not have started yet) must not hang.
