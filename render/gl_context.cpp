@@ -1,6 +1,9 @@
 #include "render/gl_context.hpp"
 
 #include <cstdlib>
+#include <string>
+
+#include "render/gl_api.hpp"
 
 #include "render/offscreen_backends.hpp"
 
@@ -25,6 +28,15 @@ bool activate_gl_context(GlContext& context, std::string* error) {
     return false;
   }
   return true;
+}
+
+bool software_renderer() {
+  const GLubyte* name = gl::GetString(GL_RENDERER);
+  if (!name) return false;
+  const std::string renderer(reinterpret_cast<const char*>(name));
+  for (const char* cpu : {"llvmpipe", "softpipe", "swrast", "SWR", "Software Rasterizer"})
+    if (renderer.find(cpu) != std::string::npos) return true;
+  return false;
 }
 
 std::unique_ptr<GlContext> create_offscreen_context(OffscreenBackend backend, std::string* error) {

@@ -54,4 +54,9 @@ std::unique_ptr<GlContext> create_offscreen_context(OffscreenBackend backend = O
 // create_offscreen_context does; the window calls it with its own GlContext).
 bool activate_gl_context(GlContext& context, std::string* error = nullptr);
 
+// Whether the current context draws on the CPU (Mesa's llvmpipe, softpipe, swrast, OpenSWR),
+// by its GL_RENDERER string: then a frame costs tens of milliseconds of the cores that the
+// simulation steps on.
+bool software_renderer();
+
 }  // namespace sievelab

@@ -96,22 +96,25 @@ RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot,
   return o;
 }
 
-void print_summary(const SimFrame& frame, double ui_fps) {
+void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
   const SimStatus& st = frame.status;
   const double rtf = st.run_wall_s > 0 ? st.run_sim_s / st.run_wall_s : 0;
   const double sps = st.run_wall_s > 0 ? static_cast<double>(st.run_steps) / st.run_wall_s : 0;
   std::printf("sievelab-gui: scene %s, run %llu, %s: t = %.4f s simulated in %.2f s of stepping (%llu steps, %.0f steps/s, "
-              "real-time factor %.4f); settling %.1f s; window %.1f frames/s\n",
+              "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms to draw each\n",
               st.scene.name.c_str(), static_cast<unsigned long long>(st.run_id), to_string(st.phase), st.run_sim_s,
-              st.run_wall_s, static_cast<unsigned long long>(st.run_steps), sps, rtf, st.settle_wall_s, ui_fps);
+              st.run_wall_s, static_cast<unsigned long long>(st.run_steps), sps, rtf, st.settle_wall_s,
+              frames.frames_per_s(), frames.mean_draw_s() * 1e3);
   if (!st.error.empty()) std::printf("sievelab-gui: %s\n", st.error.c_str());
   std::fflush(stdout);
 }
 
 
 
-// A smoothed wall time, as the simulation's (sim_loop.cpp).
-void smooth(double& mean_s, double sample_s) { mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) / 50; }
+// A smoothed wall time, as the simulation's (sim_loop.cpp): over ~50 samples by default.
+void smooth(double& mean_s, double sample_s, double weight = 1.0 / 50) {
+  mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) * weight;
+}
 
 GLFWwindow* open_window(const GuiOptions& o) {
   // Mesa's software renderer takes every core by default; the simulation needs one of them.
@@ -191,17 +194,29 @@ void build_ui(GuiSession& g, const WindowLayout& layout) {
   ImGui::Render();
 }
 
-// The bed, drawn again only for a new snapshot, a new camera or a new size.
+// Whether the simulation thread is stepping (running, or settling the bed).
+bool stepping(const SimFrame& frame) {
+  return frame.status.phase == RunPhase::running || frame.status.phase == RunPhase::settling;
+}
+
+// The bed's multisampling: the view's, except while the run steps under a software renderer,
+// where 4x costs as much again as the whole frame; a bed at rest (paused, replayed) has it.
+int bed_samples(const GuiSession& g, const SimFrame& frame, std::size_t replay) {
+  return g.software_gl && stepping(frame) && replay == 0 ? 0 : g.view.samples;
+}
+
+// The bed, drawn again only for a new snapshot, a new camera, a new size or new multisampling.
 void draw_bed(GuiSession& g, const WindowLayout& layout) {
   const SimFrame& frame = g.sim.latest();
   const int w = static_cast<int>(layout.view3d.width()), h = static_cast<int>(layout.view3d.height());
   const std::size_t replay = g.ui.replaying && !g.ring.empty() ? g.ui.replay_index + 1 : 0;
   if (!g.renderer || frame.sequence == 0 || w <= 0 || h <= 0) return;
+  const int samples = bed_samples(g, frame, replay);
   if (frame.sequence == g.drawn_sequence && replay == g.drawn_replay && g.view == g.drawn_view && w == g.drawn_w &&
-      h == g.drawn_h)
+      h == g.drawn_h && samples == g.drawn_samples)
     return;
   std::string error;
-  if (!g.view_fb->ensure(w, h, g.view.samples, &error)) return;
+  if (!g.view_fb->ensure(w, h, samples, &error)) return;
   const auto start = Clock::now();
   const Snapshot& shown = shown_snapshot(g);
   g.view_fb->bind_for_drawing();
@@ -214,6 +229,7 @@ void draw_bed(GuiSession& g, const WindowLayout& layout) {
   g.drawn_view = g.view;
   g.drawn_w = w;
   g.drawn_h = h;
+  g.drawn_samples = samples;
 }
 
 void present(const GuiSession& g, const WindowLayout& layout, int fb_w, int fb_h) {
@@ -259,9 +275,28 @@ void write_pictures(GuiSession& g, int fb_w, int fb_h) {
   g.ui.recording_target = g.recorder.target();
 }
 
-// Frame cap: the physics shares the cores with llvmpipe.
+// The largest share of the wall time that frames may take while the run steps, for them to
+// cost it at most `cost` of its speed. During a frame a step takes t1 (one thread), between
+// frames tn (all of them): with a share s in frames the stepping's rate is s/t1 + (1 - s)/tn,
+// the pooled rate times 1 - s (1 - tn/t1), so s <= cost / (1 - tn/t1). Where the pool gains
+// little (one thread, a host that runs the two vCPUs unevenly) frames cost little, and the cap
+// alone holds them.
+double frame_share_limit(const SimStatus& st, double cost) {
+  if (st.solo_step_wall_s <= 0 || st.pooled_step_wall_s <= 0) return 1;
+  const double gain = 1 - st.pooled_step_wall_s / st.solo_step_wall_s;
+  return gain <= cost ? 1 : cost / gain;
+}
+
+// Frame cap and, while the run steps, the frames' spacing (--draw-cost): the physics shares the
+// cores with a software renderer.
 void pace(GuiSession& g, Clock::time_point frame_start) {
-  const double frame_s = 1.0 / g.options.fps, spent_s = seconds_since(frame_start);
+  double frame_s = 1.0 / g.options.fps;
+  const SimFrame& frame = g.sim.latest();
+  if (stepping(frame)) {
+    const double spacing_s = g.times.draw_s / frame_share_limit(frame.status, g.options.draw_cost);
+    frame_s = std::max(frame_s, std::min(spacing_s, 1.0 / g.options.min_fps));  // however dear, a live view
+  }
+  const double spent_s = seconds_since(frame_start);
   if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
   const double since_last = seconds_since(g.last_frame);
   g.last_frame = Clock::now();
@@ -282,12 +317,20 @@ bool run_frame(GuiSession& g) {
   }
   const WindowLayout layout = compute_window_layout(fb_w, fb_h, g.ui.visible);
   build_ui(g, layout);
+  const auto draw_start = Clock::now();
+  g.sim.set_frame_drawing(true);  // the steps use one core until the swap is done
   draw_bed(g, layout);
   present(g, layout, fb_w, fb_h);
   write_pictures(g, fb_w, fb_h);
   scripted_frame(g, fb_w, fb_h);
   smooth(g.times.frame_s, seconds_since(frame_start));
   glfwSwapBuffers(g.window);
+  g.sim.set_frame_drawing(false);
+  // draw_s paces the frames (pace): a faster mean, which follows the bed's MSAA going off as
+  // the run starts within a few frames
+  const double drawn_s = seconds_since(draw_start);
+  smooth(g.times.draw_s, drawn_s, 1.0 / 4);
+  if (g.sim.latest().status.phase == RunPhase::running) g.stepping_frames.add(Clock::now(), drawn_s);
   pace(g, frame_start);
   return true;
 }
@@ -305,7 +348,7 @@ void shut_down(GuiSession& g) {
   if (g.recorder.recording()) note(g, "recorded " + std::to_string(g.recorder.stop()) + " frames to " + g.recorder.target(), false);
   g.sim.stop();
   g.sim.acquire();
-  print_summary(g.sim.latest(), g.ui_fps);
+  print_summary(g.sim.latest(), g.stepping_frames);
   g.view_fb.reset();
   g.renderer.reset();
   stop_imgui();
@@ -336,6 +379,7 @@ int run_gui(const GuiOptions& o) {
     glfwTerminate();
     return 1;
   }
+  const bool software_gl = software_renderer();
 
   LoopOptions loop_options;
   loop_options.simulation.threads = o.threads;
@@ -343,6 +387,7 @@ int run_gui(const GuiOptions& o) {
   // Scripted runs wait, paused, for their "run to" (gui_script.cpp), a dropped scene's too.
   SimulationThread sim(loaded.scene, loop_options, o.paused || o.run_for_s > 0);
   GuiSession g(o, window, sim);
+  g.software_gl = software_gl;
   parse_colour_by(o.colour, g.view.colour_by);
   ViewPreset preset = ViewPreset::oblique;
   parse_view_preset(o.view, preset);

@@ -24,8 +24,8 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--size", size, "window size WIDTHxHEIGHT in pixels")->default_val(size);
-  app.add_option("--threads", out.threads, "threads of the simulation (0: all cores; default 1, leaving a core to "
-                                           "the window's software renderer)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", out.threads, "threads of the simulation (0: all cores, the default; while a frame is "
+                                           "drawn the steps use one)")->check(CLI::NonNegativeNumber);
   app.add_flag("--paused", out.paused, "open with the run paused");
   app.add_flag("--no-bed-cache", out.no_bed_cache, "settle every bed, even one the settled-bed cache holds (see "
                                                    "sievelab run --help)");
@@ -33,9 +33,16 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--view", out.view, "camera: oblique (mouse orbit), top (blocking map) or side")->default_val(out.view);
   app.add_option("--colour,--color", out.colour, "particle colour: size, speed or height")->default_val(out.colour);
-  app.add_option("--samples", out.samples, "multisampling of the 3D view (0: none, cheapest on llvmpipe)")
+  app.add_option("--samples", out.samples, "multisampling of the 3D view (0: none; under a software renderer the bed "
+                                           "is drawn without it while the run steps)")
       ->check(CLI::Range(0, 16));
   app.add_option("--fps", out.fps, "frame cap of the window")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--draw-cost", out.draw_cost, "while the run steps, the largest fraction of its speed that drawing "
+                                               "may cost it: frames are spaced out to keep it, down to --min-fps (1: "
+                                               "only --fps caps them)")
+      ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--min-fps", out.min_fps, "the fewest frames per second while the run steps, whatever --draw-cost")
+      ->check(CLI::Range(1.0, 240.0));
   app.add_option("--run-for", out.run_for_s, "scripted: run to this simulated time (s), then pause")
       ->check(CLI::PositiveNumber);
   app.add_option("--screenshot", out.screenshot, "scripted: write the window as a PNG when the run is there");

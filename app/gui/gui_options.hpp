@@ -1,7 +1,7 @@
 // The window's command line:
 //   sievelab-gui [--scene S] [--set k=v ...] [--size WxH] [--threads N] [--paused]
 //                [--speed-limit R] [--view oblique|top|side] [--colour size|speed|height]
-//                [--samples N] [--output-dir D] [--run-for T] [--screenshot out.png] [--quit]
+//                [--samples N] [--fps F] [--draw-cost C] [--min-fps F] [--output-dir D] [--run-for T] [--screenshot out.png] [--quit]
 //                [--timeout S] [--press KEYS] [--drop FILE] [--live-change T,F,A]
 //                [--replay-check T,FILE]
 // Scripted mode (tests, reports): --run-for T runs to simulated time T and pauses there;
@@ -24,10 +24,10 @@ struct GuiOptions {
   std::string scene = "default";     // a scene file or a preset name
   std::vector<std::string> sets;     // "section.key=value"
   int width_px = 1600, height_px = 1000;
-  // Threads of the simulation. One by default: on this 2-core machine the other core draws
-  // the window (llvmpipe), and a fork-join step whose threads get descheduled by the renderer
-  // waits a scheduler slice at every barrier (measured: 60x slower than one thread).
-  int threads = 1;
+  // Threads of the simulation (0: all cores). While a frame is drawn the steps run on one of
+  // them (LoopControl::frame_drawing), so a software renderer has the others: a fork-join step
+  // whose threads the renderer pushes off their cores waits at every barrier.
+  int threads = 0;
   bool paused = false;
   bool no_bed_cache = false;         // settle every bed (app/cache/bed_cache.hpp)
   double speed_limit = 0;            // largest real-time factor; 0: none
@@ -35,6 +35,10 @@ struct GuiOptions {
   std::string colour = "size";
   int samples = 4;                   // multisampling of the 3D view
   double fps = 30;                   // the UI's frame cap
+  // While the run steps, frames may cost it at most this fraction of its speed (gui_app.cpp,
+  // pace): under llvmpipe a frame takes ~40 ms of a core, during which the steps run on one.
+  double draw_cost = 0.1;
+  double min_fps = 10;               // ... but frames at least this often
   std::string output_dir = ".";      // numbered screenshots and recordings (sievelab-gui-NNNN.*)
   double run_for_s = -1;             // < 0: not scripted
   std::string screenshot;

@@ -37,6 +37,24 @@ struct ScriptState {
   int frames_in_replay_stage = 0;
 };
 
+// The frames drawn while the run stepped, for the summary line at exit: their rate and their
+// mean drawing time (the smoothed readouts of the overlay mix in paused frames).
+struct SteppingFrames {
+  int count = 0;
+  double draw_sum_s = 0;
+  std::chrono::steady_clock::time_point first, last;
+  void add(std::chrono::steady_clock::time_point now, double draw_s) {
+    if (count++ == 0) first = now;
+    last = now;
+    draw_sum_s += draw_s;
+  }
+  double frames_per_s() const {
+    const double span_s = std::chrono::duration<double>(last - first).count();
+    return count > 1 && span_s > 0 ? (count - 1) / span_s : 0;
+  }
+  double mean_draw_s() const { return count ? draw_sum_s / count : 0; }
+};
+
 struct GuiSession {
   GuiSession(const GuiOptions& o, GLFWwindow* w, SimulationThread& s) : options(o), window(w), sim(s) {}
   const GuiOptions& options;
@@ -54,12 +72,14 @@ struct GuiSession {
   ViewSettings view, drawn_view;
   std::uint64_t drawn_sequence = 0;  // of the bed in the view's framebuffer (0: none yet)
   std::size_t drawn_replay = 0;      // its ring index + 1 when a replayed one, else 0
-  int drawn_w = 0, drawn_h = 0;
+  int drawn_w = 0, drawn_h = 0, drawn_samples = -1;
+  bool software_gl = false;  // the window's renderer draws on the CPU (render/gl_context.hpp)
   std::vector<std::array<int, 2>> pending_keys;  // {GLFW key, mods}, from the callback or the script
   int contacts = 0;
   std::uint64_t contacts_of = ~std::uint64_t{0};  // the shown snapshot's key they were counted for
   UiTimes times;
   double ui_fps = 0;
+  SteppingFrames stepping_frames;
   ScriptState script;
   int load_failures = 0;  // scene files refused (dropped, recent, typed)
   int status = 0;

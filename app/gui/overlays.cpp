@@ -64,6 +64,13 @@ void timing_cell_text(int column, const TimingLabel& label) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", label.tip);
 }
 
+void timing_call_cells(const CallTime* call) {
+  if (!call) return;
+  timing_cell_text(4, call->label);
+  ImGui::TableSetColumnIndex(5);
+  ImGui::Text("%.3f", call->seconds * 1e3);
+}
+
 // One row: a stage (us per step, its share of the step and a bar of it) and, beside it, a call.
 void timing_row(const TimingLabel& stage, double stage_s, double step_s, const CallTime* call) {
   ImGui::TableNextRow();
@@ -79,10 +86,7 @@ void timing_row(const TimingLabel& stage, double stage_s, double step_s, const C
                                             ImVec2(p.x + std::max(50.0f * static_cast<float>(share), 1.0f), p.y + 13),
                                             IM_COL32(0, 114, 178, 255));
   ImGui::Dummy(ImVec2(50, 14));
-  if (!call) return;
-  timing_cell_text(4, call->label);
-  ImGui::TableSetColumnIndex(5);
-  ImGui::Text("%.3f", call->seconds * 1e3);
+  timing_call_cells(call);
 }
 
 // The timing view: the step's stages, us per step and % of the step (simulation thread), and
@@ -96,6 +100,13 @@ void draw_timing_table(const SimStatus& st, const UiTimes& times) {
       {{"Simulation::step", "simulation thread: one whole step, smoothed over ~50 steps"}, st.step_wall_s},
       {{"draw bed", "UI thread: the bed drawn into the 3D view (when it is redrawn)"}, times.draw_bed_s},
       {{"UI frame", "UI thread: one frame's work (panels, overlays, bed, present), no pacing sleep"}, times.frame_s},
+      {{"frame drawing", "UI thread: a frame's GL work from the bed to the end of the swap; meanwhile the steps run on "
+                         "one thread, and frames are spaced so as to cost the stepping at most --draw-cost of its speed"},
+       times.draw_s},
+      {{"step, one thread", "simulation thread: a step while a frame is drawn (on one thread), ~500 of them"},
+       st.solo_step_wall_s},
+      {{"step, all threads", "simulation thread: a step between frames (on all threads), ~500 of them"},
+       st.pooled_step_wall_s},
   };
   constexpr int kCalls = sizeof calls / sizeof calls[0];
   if (!ImGui::BeginTable("timing", 6, ImGuiTableFlags_SizingFixedFit)) return;
@@ -112,7 +123,11 @@ void draw_timing_table(const SimStatus& st, const UiTimes& times) {
   ImGui::TableSetColumnIndex(5);
   ImGui::TextDisabled("ms");
   for (int k = 0; k < kStageCount; ++k) timing_row(kStageLabels[k], st.stage_mean_s[k], step_s, k < kCalls ? &calls[k] : nullptr);
-  timing_row({"step (sum)", kStageTimingTip}, step_s, step_s, nullptr);
+  timing_row({"step (sum)", kStageTimingTip}, step_s, step_s, kStageCount < kCalls ? &calls[kStageCount] : nullptr);
+  for (int k = kStageCount + 1; k < kCalls; ++k) {  // calls beyond the stages' rows
+    ImGui::TableNextRow();
+    timing_call_cells(&calls[k]);
+  }
   ImGui::EndTable();
 }
 

@@ -15,9 +15,8 @@
 namespace sievelab {
 namespace {
 
-constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+// the replay bar lies over the 3D view: it keeps a background
+constexpr ImGuiWindowFlags kOverViewPanel = kDockedPanel & ~ImGuiWindowFlags_NoBackground;
 const MeshKind kMeshKinds[] = {MeshKind::woven, MeshKind::plate, MeshKind::bead, MeshKind::floor, MeshKind::none};
 const char* const kMeshNames[] = {"woven", "plate", "bead", "floor", "none"};
 const Arrangement kArrangements[] = {Arrangement::random, Arrangement::small_top, Arrangement::small_bottom};
@@ -250,7 +249,7 @@ void sync_panel_state(PanelState& s, const SimFrame& frame) {
 
 void draw_controls_panel(PanelState& s, PanelContext& c) {
   place(c.layout.controls);
-  ImGui::Begin("sievelab", nullptr, kFixedWindow);
+  ImGui::Begin("sievelab", nullptr, kDockedPanel);
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
   scene_section(s, c);
   vibration_section(s, c);
@@ -296,7 +295,7 @@ void scrub_replay(WindowState& w, const SnapshotRing& ring, SimulationThread& si
 
 void draw_toolbar(PanelState& s, PanelContext& c) {
   place(c.layout.toolbar);
-  ImGui::Begin("Run", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  ImGui::Begin("Run", nullptr, kDockedPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   const SimStatus& st = c.frame.status;
   const bool paused = c.sim.paused();
   if (ImGui::Button(paused ? "Play" : "Pause", ImVec2(56, 0))) {
@@ -365,7 +364,7 @@ void draw_replay_bar(PanelContext& c) {
   ImGui::SetNextWindowPos(ImVec2(r.x0 + 8, r.y1 - h - 6), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.width() - 16, h), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("##replay", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  ImGui::Begin("##replay", nullptr, kOverViewPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   WindowState& w = c.window;
   if (ImGui::Button(w.replaying ? "Live" : "Replay", ImVec2(56, 0))) {
     if (w.replaying) w.replaying = false;

@@ -20,6 +20,13 @@
 
 namespace sievelab {
 
+// The panels docked around the 3D view: fixed in place, and with no background of their own,
+// since present() clears the window to their colour (kPanelBackgroundRgb) before ImGui draws;
+// under llvmpipe the backgrounds of the side column and the plots cost ~6 ms of every frame.
+inline constexpr ImGuiWindowFlags kDockedPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
+
 enum class ViewMode { orbit, top, side };
 
 // How the 3D view is drawn; a change redraws it.

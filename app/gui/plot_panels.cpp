@@ -96,9 +96,6 @@ void draw_change_marks(ImDrawList& list, ImVec2 origin, const PlotPrimitives& pl
 }  // namespace
 
 void draw_plot_panels(PanelContext& c) {
-  constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                            ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                            ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (!c.window.visible.plots) return;
   const std::vector<RunCurve> runs = c.history.curves();
   struct Plot {
@@ -120,7 +117,7 @@ void draw_plot_panels(PanelContext& c) {
     ImGui::SetNextWindowSize(ImVec2(p.rect.width(), p.rect.height()), ImGuiCond_Always);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
-    ImGui::Begin(p.id, nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    ImGui::Begin(p.id, nullptr, kDockedPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
     const float plot_h = std::max(60.0f, p.rect.height() - legend_px);
     const PlotPrimitives primitives = layout_plot(p.spec, p.rect.width(), plot_h, style, imgui_text_width(c.fonts));
     ImDrawList& list = *ImGui::GetWindowDrawList();

@@ -15,7 +15,9 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 // An exponential mean over about 50 calls (the first call sets it).
-void smooth(double& mean_s, double sample_s) { mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) / 50; }
+void smooth(double& mean_s, double sample_s, double weight = 1.0 / 50) {
+  mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) * weight;
+}
 
 template <class... F>
 struct Overloaded : F... {
@@ -124,8 +126,17 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   publish();
   const auto settle_start = Clock::now();
   control_.cancel_settle.store(false);
+  // called before each step: the step since the last call is timed as step_once times its own
+  bool last_solo = false;
+  auto last_call = Clock::now();
   const auto on_settle = [&](const SettleProgress& p) {
     if (control_.exit.load() || control_.cancel_settle.load()) return false;
+    const auto now = Clock::now();
+    if (p.steps > 0 && sim_->threads() > 1)
+      smooth(last_solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(now - last_call), 1.0 / 500);
+    last_call = now;
+    last_solo = solo_step(p.steps);
+    sim_->set_solo_stepping(last_solo);  // as step_once does
     // as often as while running, but never more than every 16 steps: a snapshot costs a copy
     if (p.steps % 16 == 0 && seconds(Clock::now() - last_publish_wall_) >= options_.publish_interval_s) {
       status_.settle = p;
@@ -247,6 +258,16 @@ SimulationLoop::Tick SimulationLoop::tick() {
 
 void SimulationLoop::note_stretch_break() { in_stretch_ = false; }
 
+// One thread while the window draws a frame (LoopControl::frame_drawing), and between frames
+// too where the pool has been measured slower than one thread (a host that runs the two vCPUs
+// unevenly, an X server still busy with the last frame): but for 256 steps in 4096, which
+// keep the pool's time current.
+bool SimulationLoop::solo_step(std::uint64_t step) const {
+  if (control_.frame_drawing.load(std::memory_order_relaxed)) return true;
+  const bool pool_loses = status_.solo_step_wall_s > 0 && status_.pooled_step_wall_s > status_.solo_step_wall_s;
+  return pool_loses && step % 4096 >= 256;
+}
+
 void SimulationLoop::step_once() {
   const auto before = Clock::now();
   if (!in_stretch_) {
@@ -255,6 +276,8 @@ void SimulationLoop::step_once() {
     window_sim_start_s_ = limit_anchor_sim_s_ = sim_->time_s();
     window_steps_ = 0;
   }
+  const bool solo = solo_step(status_.run_steps);
+  sim_->set_solo_stepping(solo);
   try {
     sim_->step();
   } catch (const StabilityError& e) {
@@ -270,6 +293,8 @@ void SimulationLoop::step_once() {
   }
   const auto after = Clock::now();
   smooth(status_.step_wall_s, seconds(after - before));
+  // over ~500 steps of each kind (a few frames' worth), list rebuilds and all
+  if (sim_->threads() > 1) smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(after - before), 1.0 / 500);
   // Wall time of the stretch since the previous step: the step, the commands and any
   // speed-limit sleep between them (so that a limited run reports the limited rate).
   status_.run_wall_s += seconds(after - last_step_wall_);

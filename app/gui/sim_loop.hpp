@@ -52,6 +52,10 @@ struct SimStatus {
   // Wall time per call of what the loop calls, smoothed over ~50 calls: Simulation::step, the
   // diagnostics sample, and the snapshot copy of a publication.
   double step_wall_s = 0, sample_wall_s = 0, snapshot_wall_s = 0;
+  // With more than one thread: the mean step on the loop's thread alone (while the window draws a
+  // frame, LoopControl::frame_drawing) and on all of them; 0 until measured. What the window's
+  // frames cost the stepping follows from the two (gui_app.cpp, pace).
+  double solo_step_wall_s = 0, pooled_step_wall_s = 0;
   // The step's stages (core/sim/stage_times.hpp): the mean wall time per step of each over the
   // steps since the publication before (stage_mean_steps of them, at least 50: fewer are
   // carried over to the next publication, and the means before them are kept meanwhile).
@@ -78,6 +82,14 @@ struct LoopControl {
   std::atomic<bool> paused{false};
   std::atomic<bool> exit{false};
   std::atomic<bool> cancel_settle{false};
+  // Set by the UI while it draws a frame: the steps meanwhile run on the simulation thread
+  // alone (Simulation::set_solo_stepping), so that the renderer has the other cores; a software
+  // GL renderer (llvmpipe) rasterises on threads of its own. The step's passes end at barriers
+  // over two fixed blocks, and a worker that a frame pushes off its core in mid-pass holds the
+  // barrier up for as long: beside a busy llvmpipe, two threads step slower than one. Taking
+  // turns instead, the stepping has every core between frames and one during them (and one
+  // between frames too where the pool is measured slower: SimulationLoop::solo_step).
+  std::atomic<bool> frame_drawing{false};
 };
 
 struct LoopOptions {
@@ -116,6 +128,7 @@ class SimulationLoop {
   void apply(const Command& command, Scene& next, bool& rebuild);
   bool rebuild(const Scene& scene);
   void step_once();
+  bool solo_step(std::uint64_t step) const;  // whether this step runs on the loop's thread alone
   void sample();
   void note_stretch_break();
   void take_stage_means();

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/sim/world.hpp"
 #include "tests/gui/gui_test_scenes.hpp"
 
 namespace sievelab {
@@ -132,6 +133,28 @@ TEST(SimLoop, AmplitudeChangeKeepsTheMeshContinuousAndReachesTheNewAmplitude) {
   // after the ramp: z^2 + (vz / 2 pi F)^2 = A1^2
   const double z = f.sim().mesh_z_m(), vz = f.sim().mesh_vz_mps();
   EXPECT_NEAR(std::hypot(z, vz / (2 * M_PI * freq)), a1, 1e-9);
+}
+
+// While the window draws a frame (LoopControl::frame_drawing) the loop's steps run on its own
+// thread alone, and on the whole pool again once the frame is done.
+TEST(SimLoop, StepsRunOnTheLoopThreadAloneWhileAFrameIsDrawn) {
+  LoopOptions o = LoopFixture::options();
+  o.simulation.threads = 2;
+  CommandQueue queue;
+  SnapshotExchange frames;
+  LoopControl control;
+  SimulationLoop loop(gui_test::one_ball_on_floor(), o, queue, frames, control);
+  ASSERT_TRUE(loop.start());
+  const ThreadPool& pool = *loop.simulation()->world().pool;
+  ASSERT_EQ(pool.size(), 2);
+  EXPECT_TRUE(loop.tick().stepped);
+  EXPECT_FALSE(pool.solo());
+  control.frame_drawing.store(true);
+  EXPECT_TRUE(loop.tick().stepped);
+  EXPECT_TRUE(pool.solo());
+  control.frame_drawing.store(false);
+  EXPECT_TRUE(loop.tick().stepped);
+  EXPECT_FALSE(pool.solo());
 }
 
 TEST(SimLoop, PauseSingleStepsAndRunTo) {

@@ -38,8 +38,9 @@ std::string file_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// One run for the key tests: 1024x768, F and A changed live at t = 0.15 s, then at the end
-// Ctrl+S (the layout as it is), F1, Ctrl+S (with the help).
+// One run for the key tests: 1024x768, F and A changed live at t = 0.15 s, then at the end F2
+// (the info overlay off: its timings change from frame to frame, and the help test counts the
+// rows of new ink in the view), Ctrl+S (the layout as it is), F1, Ctrl+S (with the help).
 struct KeysRun {
   WindowRun run;
   fs::path dir = kOut / "keys";
@@ -57,7 +58,7 @@ const KeysRun& keys_run() {
     write_png(marker, (r.dir / "sievelab-gui-0001.png").string());
     r.first_bytes = file_bytes(r.dir / "sievelab-gui-0001.png");
     r.run = run_window(r.dir, std::string(kSmallBed) + " --size 1024x768 --run-for 0.3 --live-change 0.15,40,2.5"
-                                                       " --press ctrl+s,F1,ctrl+s --output-dir .");
+                                                       " --press F2,ctrl+s,F1,ctrl+s --output-dir .");
     return r;
   }();
   return result;
