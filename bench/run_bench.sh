@@ -4,6 +4,8 @@
 # runs of one round sit side by side in time, so they see the same, drifting, host):
 #   1 rtf     `sievelab run default --set time.duration_s=0.5` on 2 threads (and 1), bed from the
 #             settled-bed cache: summary.json real_time_factor             target >= 1.0 (2 thr)
+#             and the window's own readout, `xvfb-run sievelab-gui --run-for 0.5 --quit` (its
+#             defaults), against the 2-thread stepping of the same round      target >= 0.9
 #   2 floor   one thread, vibrated floor, particle-steps/s against LIGGGHTS 3.8, on LIGGGHTS'
 #             settled bed (its write_dump) and on sievelab's (make_scene.py from-sievelab)
 #                                                                          target >= 2.0x both
@@ -37,7 +39,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 build="$(realpath "$build")"
-probe="${build}/bench/sievelab_step_probe" app="${build}/app/sievelab"
+probe="${build}/bench/sievelab_step_probe" app="${build}/app/sievelab" gui="${build}/app/gui/sievelab-gui"
 for x in "$probe" "$app"; do
   [ -x "$x" ] || { echo "run_bench.sh: no $x (configure with -DSIEVELAB_BUILD_BENCH=ON, build sievelab and sievelab_step_probe)" >&2; exit 2; }
 done
@@ -111,7 +113,9 @@ echo "sievelab hot loops (cpu_path): ${cpu_path}; settled beds: ${cache_dir}; re
 if wants 1; then
   block_begin "1 rtf: sievelab run default --set time.duration_s=${rtf_s}, threads 2 and 1"
   "$app" run default --threads 2 --set time.duration_s=0.001 --out "$work/rtf.warm" --force -q  # fills the bed cache
-  : > "$work/rtf.1.txt"; : > "$work/rtf.2.txt"
+  : > "$work/rtf.1.txt"; : > "$work/rtf.2.txt"; : > "$work/rtf.window.txt"; : > "$work/rtf.window_ratio.txt"
+  has_window=0
+  [ -x "$gui" ] && command -v xvfb-run >/dev/null && has_window=1
   for r in $(seq 1 "$rounds"); do
     for t in 2 1; do
       out="$work/rtf.$t.$r"
@@ -121,10 +125,26 @@ print("%.4f" % s["real_time_factor"], s.get("bed_from_cache"))' "$out/summary.js
       echo "   round $r threads $t: real_time_factor=$rtf bed_from_cache=$cached load1=$(load1)"
       echo "$rtf" >> "$work/rtf.$t.txt"
     done
+    if [ "$has_window" = 1 ]; then
+      # the window as a user opens it (its defaults), under Xvfb and llvmpipe; its summary line
+      line=$(xvfb-run -a "$gui" --scene default --run-for "$rtf_s" --quit 2>&1 | grep 'real-time factor' | tail -1)
+      wrtf=$(sed -n 's/.*real-time factor \([0-9.]*\)).*/\1/p' <<<"$line")
+      fps=$(sed -n 's/.*window \([0-9.]*\) frames\/s.*/\1/p' <<<"$line")
+      echo "   round $r window: real_time_factor=${wrtf:-none} frames_per_s=${fps:-none} load1=$(load1)"
+      echo "$wrtf" >> "$work/rtf.window.txt"
+      awk -v w="$wrtf" -v c="$(tail -1 "$work/rtf.2.txt")" 'BEGIN { if (w != "" && c > 0) print w / c }' >> "$work/rtf.window_ratio.txt"
+    fi
   done
   echo "   1 thread: $(stats < "$work/rtf.1.txt")"
   summary_line 1 "$(median < "$work/rtf.2.txt")" ">=" 1.0 \
     "default woven scene, 2 threads, dt 1e-5 s, real-time factor $(stats < "$work/rtf.2.txt")"
+  if [ "$has_window" = 1 ]; then
+    echo "   window: real-time factor $(stats < "$work/rtf.window.txt")"
+    summary_line 1 "$(median < "$work/rtf.window_ratio.txt")" ">=" 0.9 \
+      "sievelab-gui (its defaults, llvmpipe under Xvfb) against the 2-thread stepping of its round $(stats < "$work/rtf.window_ratio.txt")"
+  else
+    echo "   window: skipped (no ${gui} or no xvfb-run)"
+  fi
   block_end
 fi
 
