@@ -15,6 +15,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/cache/bed_cache.hpp"
+#include "app/gui/frame_pacing.hpp"
 #include "app/gui/gui_session.hpp"
 #include "app/gui/numbered_file.hpp"
 #include "app/scene/presets.hpp"
@@ -275,27 +276,12 @@ void write_pictures(GuiSession& g, int fb_w, int fb_h) {
   g.ui.recording_target = g.recorder.target();
 }
 
-// The largest share of the wall time that frames may take while the run steps, for them to
-// cost it at most `cost` of its speed. During a frame a step takes t1 (one thread), between
-// frames tn (all of them): with a share s in frames the stepping's rate is s/t1 + (1 - s)/tn,
-// the pooled rate times 1 - s (1 - tn/t1), so s <= cost / (1 - tn/t1). Where the pool gains
-// little (one thread, a host that runs the two vCPUs unevenly) frames cost little, and the cap
-// alone holds them.
-double frame_share_limit(const SimStatus& st, double cost) {
-  if (st.solo_step_wall_s <= 0 || st.pooled_step_wall_s <= 0) return 1;
-  const double gain = 1 - st.pooled_step_wall_s / st.solo_step_wall_s;
-  return gain <= cost ? 1 : cost / gain;
-}
-
-// Frame cap and, while the run steps, the frames' spacing (--draw-cost): the physics shares the
-// cores with a software renderer.
+// Frame cap and, while the run steps, the frames' spacing (--draw-cost, app/gui/frame_pacing.hpp):
+// the physics shares the cores with a software renderer.
 void pace(GuiSession& g, Clock::time_point frame_start) {
-  double frame_s = 1.0 / g.options.fps;
   const SimFrame& frame = g.sim.latest();
-  if (stepping(frame)) {
-    const double spacing_s = g.times.draw_s / frame_share_limit(frame.status, g.options.draw_cost);
-    frame_s = std::max(frame_s, std::min(spacing_s, 1.0 / g.options.min_fps));  // however dear, a live view
-  }
+  const double frame_s = frame_period_s({g.options.fps, g.options.draw_cost, g.options.min_fps}, stepping(frame),
+                                        g.times.draw_s, frame.status.solo_step_wall_s, frame.status.pooled_step_wall_s);
   const double spent_s = seconds_since(frame_start);
   if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
   const double since_last = seconds_since(g.last_frame);
