@@ -201,9 +201,11 @@ bool stepping(const SimFrame& frame) {
 }
 
 // The bed's multisampling: the view's, except while the run steps under a software renderer,
-// where 4x costs as much again as the whole frame; a bed at rest (paused, replayed) has it.
+// where 4x costs as much again as the whole frame; a bed at rest (paused, replayed) has it, and
+// so do the pictures (a screenshot's frame, a recording's).
 int bed_samples(const GuiSession& g, const SimFrame& frame, std::size_t replay) {
-  return g.software_gl && stepping(frame) && replay == 0 ? 0 : g.view.samples;
+  const bool picture = g.ui.screenshot_requested || g.ui.record_toggle_requested || g.recorder.recording();
+  return g.software_gl && stepping(frame) && replay == 0 && !picture ? 0 : g.view.samples;
 }
 
 // The bed, drawn again only for a new snapshot, a new camera, a new size or new multisampling.
