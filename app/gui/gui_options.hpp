@@ -1,9 +1,9 @@
 // The window's command line:
 //   sievelab-gui [--scene S] [--set k=v ...] [--size WxH] [--threads N] [--paused]
 //                [--speed-limit R] [--view oblique|top|side] [--colour size|speed|height]
-//                [--samples N] [--fps F] [--draw-cost C] [--min-fps F] [--output-dir D] [--run-for T] [--screenshot out.png] [--quit]
-//                [--timeout S] [--press KEYS] [--drop FILE] [--live-change T,F,A]
-//                [--replay-check T,FILE]
+//                [--samples N] [--fps F] [--draw-cost C] [--min-fps F] [--output-dir D]
+//                [--run-for T] [--screenshot out.png] [--quit] [--timeout S] [--press KEYS]
+//                [--drop FILE] [--live-change T,F,A] [--replay-check T,FILE]
 // Scripted mode (tests, reports): --run-for T runs to simulated time T and pauses there;
 // --live-change T,F,A first runs to T, sets F (Hz) and A (mm) live, then runs on to --run-for;
 // --drop FILE drops a scene file on the window at the first frame (the event GLFW would
@@ -35,8 +35,9 @@ struct GuiOptions {
   std::string colour = "size";
   int samples = 4;                   // multisampling of the 3D view
   double fps = 30;                   // the UI's frame cap
-  // While the run steps, frames may cost it at most this fraction of its speed (gui_app.cpp,
-  // pace): under llvmpipe a frame takes ~40 ms of a core, during which the steps run on one.
+  // While the run steps, frames may cost it at most this fraction of its speed
+  // (app/gui/frame_pacing.hpp): under llvmpipe a frame takes ~40 ms of a core, during which the
+  // steps run on one.
   double draw_cost = 0.1;
   double min_fps = 10;               // ... but frames at least this often
   std::string output_dir = ".";      // numbered screenshots and recordings (sievelab-gui-NNNN.*)

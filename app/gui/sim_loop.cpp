@@ -294,7 +294,8 @@ void SimulationLoop::step_once() {
   const auto after = Clock::now();
   smooth(status_.step_wall_s, seconds(after - before));
   // over ~500 steps of each kind (a few frames' worth), list rebuilds and all
-  if (sim_->threads() > 1) smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(after - before), 1.0 / 500);
+  if (sim_->threads() > 1)
+    smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(after - before), 1.0 / 500);
   // Wall time of the stretch since the previous step: the step, the commands and any
   // speed-limit sleep between them (so that a limited run reports the limited rate).
   status_.run_wall_s += seconds(after - last_step_wall_);
