@@ -26,28 +26,54 @@ std::vector<int> line_indices(double pitch_m, double clip_radius_m) {
   return out;
 }
 
-// A tube of radius r around the centre line of woven wire `index` along `axis`.
+// A flat cap closing a tube's end: a fan from the centre line's point to its ring of kSides
+// vertices (first..first + sides - 1), facing along `outward`. The ring turns counter-clockwise
+// seen from the tube's far end (tangent x across = binormal), so the start cap takes it backwards.
+void append_tube_cap(TriangleMesh& out, const Eigen::Vector3f& centre, const Eigen::Vector3f& outward,
+                     std::uint32_t ring, int sides, bool reverse) {
+  const std::uint32_t first = static_cast<std::uint32_t>(out.vertex_count());
+  for (int k = 0; k < sides; ++k) {
+    const std::size_t at = 6 * (ring + static_cast<std::uint32_t>(k));
+    out.add_vertex({out.vertices[at], out.vertices[at + 1], out.vertices[at + 2]}, outward);
+  }
+  const std::uint32_t hub = out.add_vertex(centre, outward);
+  for (int k = 0; k < sides; ++k) {
+    const std::uint32_t a = first + static_cast<std::uint32_t>(k), b = first + static_cast<std::uint32_t>((k + 1) % sides);
+    if (reverse) out.add_triangle(hub, b, a);
+    else out.add_triangle(hub, a, b);
+  }
+}
+
+// A tube of radius r around the centre line of woven wire `index` along `axis`, closed at both
+// ends, every triangle counter-clockwise seen from outside (so back faces can be culled).
 void append_wire_tube(TriangleMesh& out, const MeshGeometry& g, int axis, int index, double clip_radius_m) {
-  // Smooth enough at 1280 px across the paper's 0.2 m column; a wider column (a bench bed of
+  // Smooth enough at 1280 px across the paper's 0.2 m column: 4 samples per pitch put the
+  // chords of the centre line's sine (wavelength 2 pitches, amplitude p ~ d/2) within
+  // p (1 - cos(pi / 8)) = 0.08 p of it, half a pixel there. A wider column (a bench bed of
   // 84,400 spheres in 2 m) gets fewer, since a frame shows it smaller: the detail stays about a
   // pixel, and the model about 20 MB instead of several hundred.
   const double column_scale = std::max(1.0, clip_radius_m / 0.1);
   const int kSides = column_scale > 4 ? 4 : 8;
-  const int kSamplesPerPitch = std::max(2, static_cast<int>(std::lround(8 / column_scale)));
+  const int kSamplesPerPitch = std::max(2, static_cast<int>(std::lround(4 / column_scale)));
   const double offset = (index + 0.5) * g.pitch_m;  // the wire's place across the lattice
   const double half_length = half_chord(clip_radius_m, offset);
   const int samples = std::max(2, static_cast<int>(std::ceil(2 * half_length / g.pitch_m * kSamplesPerPitch)) + 1);
   const float r = static_cast<float>(g.wire_m / 2);
   const std::uint32_t first = static_cast<std::uint32_t>(out.vertex_count());
   const Eigen::Vector3f across = axis == 0 ? Eigen::Vector3f(0, 1, 0) : Eigen::Vector3f(1, 0, 0);
-  for (int s = 0; s < samples; ++s) {
-    const double kappa = -half_length + 2 * half_length * s / (samples - 1);
+  struct LinePoint {
+    Eigen::Vector3f centre, tangent;
+  };
+  const auto point_at = [&](double kappa) {
     const double z = woven_centre_z_m(g, axis, index, kappa);
     const double h = 1e-3 * g.pitch_m;  // slope by central difference: follows any centre line
     const double slope = (woven_centre_z_m(g, axis, index, kappa + h) - woven_centre_z_m(g, axis, index, kappa - h)) / (2 * h);
-    const Eigen::Vector3f centre = axis == 0 ? Eigen::Vector3f(float(kappa), float(offset), float(z))
-                                             : Eigen::Vector3f(float(offset), float(kappa), float(z));
-    const Eigen::Vector3f tangent = (axis == 0 ? Eigen::Vector3f(1, 0, float(slope)) : Eigen::Vector3f(0, 1, float(slope))).normalized();
+    return LinePoint{axis == 0 ? Eigen::Vector3f(float(kappa), float(offset), float(z))
+                               : Eigen::Vector3f(float(offset), float(kappa), float(z)),
+                     (axis == 0 ? Eigen::Vector3f(1, 0, float(slope)) : Eigen::Vector3f(0, 1, float(slope))).normalized()};
+  };
+  for (int s = 0; s < samples; ++s) {
+    const auto [centre, tangent] = point_at(-half_length + 2 * half_length * s / (samples - 1));
     const Eigen::Vector3f binormal = tangent.cross(across).normalized();
     for (int k = 0; k < kSides; ++k) {
       const float phi = static_cast<float>(2 * kPi * k / kSides);
@@ -62,6 +88,11 @@ void append_wire_tube(TriangleMesh& out, const MeshGeometry& g, int axis, int in
       out.add_triangle(a, b, a + kSides);
       out.add_triangle(b, b + kSides, a + kSides);
     }
+  }
+  for (const bool start : {true, false}) {
+    const auto [centre, tangent] = point_at(start ? -half_length : half_length);
+    const std::uint32_t ring = first + static_cast<std::uint32_t>(start ? 0 : (samples - 1) * kSides);
+    append_tube_cap(out, centre, start ? Eigen::Vector3f(-tangent) : tangent, ring, kSides, start);
   }
 }
 
@@ -124,6 +155,7 @@ SieveModel build_sieve_model(const MeshGeometry& g, double clip_radius_m) {
       const double half_length = half_chord(clip_radius_m, offset);
       if (g.kind == MeshKind::woven) {
         append_wire_tube(model.surface, g, axis, index, clip_radius_m);
+        model.closed = true;
       } else if (g.kind == MeshKind::plate) {
         const float a = static_cast<float>(offset - g.wire_m / 2), b = static_cast<float>(offset + g.wire_m / 2);
         const float l = static_cast<float>(half_length);

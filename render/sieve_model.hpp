@@ -25,6 +25,9 @@ struct TriangleMesh {
 struct SieveModel {
   TriangleMesh surface;                // wires / bars / floor
   std::vector<Eigen::Vector4f> beads;  // bead mesh: centre_m xyz, radius_m
+  // surface is closed and every triangle winds counter-clockwise seen from outside (the woven
+  // tubes, capped at the column): its back faces are hidden wherever nothing cuts it open
+  bool closed = false;
 };
 
 // The sieve within clip_radius_m of the axis (the column's inside), or nothing for kind none.

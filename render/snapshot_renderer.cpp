@@ -88,6 +88,7 @@ struct SnapshotRenderer::Impl {
   OffscreenTarget target;
   // What the static buffers were built for.
   bool have_sieve = false;
+  bool sieve_closed = false;  // SieveModel::closed
   MeshGeometry sieve_geometry;
   double sieve_clip_m = 0, column_radius_m = 0, column_height_m = 0;
   std::vector<SphereInstance> staging;
@@ -108,6 +109,7 @@ void SnapshotRenderer::Impl::update_static(const Snapshot& s) {
   if (!have_sieve || !same_geometry(s.mesh, sieve_geometry) || clip != sieve_clip_m) {
     const SieveModel model = build_sieve_model(s.mesh, clip);
     sieve.upload(model.surface);
+    sieve_closed = model.closed;
     std::vector<SphereInstance> bead_instances;
     for (const Eigen::Vector4f& b : model.beads) bead_instances.push_back({b, Eigen::Vector3f::Zero()});
     beads.upload(bead_instances, GL_STATIC_DRAW);  // coloured and displaced by uniforms
@@ -243,8 +245,16 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   gl::Disable(GL_BLEND);
   gl::Disable(GL_CULL_FACE);
 
-  // Opaque: the sieve, its beads, the particles.
+  // Opaque: the sieve, its beads, the particles. A closed sieve (the woven tubes) hides its
+  // back faces unless the side cut opens it: culling them nearly halves the sieve's time under
+  // llvmpipe.
+  const bool cull_sieve = m.sieve_closed && camera.clip_plane_world == Eigen::Vector4f(0, 0, 0, 1);
+  if (cull_sieve) {
+    gl::Enable(GL_CULL_FACE);
+    gl::CullFace(GL_BACK);
+  }
   m.draw_surface(m.sieve, camera, model, mesh_colour, true);
+  gl::Disable(GL_CULL_FACE);
   m.set_camera(m.sphere_program, camera);
   m.sphere_program.set("u_offset_m", Eigen::Vector3f(0, 0, static_cast<float>(s.mesh_z_m)));
   m.sphere_program.set("u_uniform_colour", mesh_colour);
