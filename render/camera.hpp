@@ -30,6 +30,7 @@ struct Camera {
   bool orthographic = false;
   // Geometry with dot(clip_plane_world, (p, 1)) < 0 is not drawn; (0, 0, 0, 1) keeps all.
   Eigen::Vector4f clip_plane_world{0, 0, 0, 1};
+  bool cuts() const { return clip_plane_world != Eigen::Vector4f(0, 0, 0, 1); }
 
   // Pixel position of a world point: x right, y down from the top-left corner of a
   // width x height image, in the same units as pixel indices (pixel (i, j) covers [i, i+1)).

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "render/gl_api.hpp"
-
 #include "render/offscreen_backends.hpp"
 
 namespace sievelab {

@@ -26,8 +26,8 @@ std::vector<int> line_indices(double pitch_m, double clip_radius_m) {
   return out;
 }
 
-// A flat cap closing a tube's end: a fan from the centre line's point to its ring of kSides
-// vertices (first..first + sides - 1), facing along `outward`. The ring turns counter-clockwise
+// A flat cap closing a tube's end: a fan from the centre line's point to its ring of `sides`
+// vertices (ring .. ring + sides - 1), facing along `outward`. The ring turns counter-clockwise
 // seen from the tube's far end (tangent x across = binormal), so the start cap takes it backwards.
 void append_tube_cap(TriangleMesh& out, const Eigen::Vector3f& centre, const Eigen::Vector3f& outward,
                      std::uint32_t ring, int sides, bool reverse) {

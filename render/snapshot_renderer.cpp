@@ -248,7 +248,7 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   // Opaque: the sieve, its beads, the particles. A closed sieve (the woven tubes) hides its
   // back faces unless the side cut opens it: culling them nearly halves the sieve's time under
   // llvmpipe.
-  const bool cull_sieve = m.sieve_closed && camera.clip_plane_world == Eigen::Vector4f(0, 0, 0, 1);
+  const bool cull_sieve = m.sieve_closed && !camera.cuts();
   if (cull_sieve) {
     gl::Enable(GL_CULL_FACE);
     gl::CullFace(GL_BACK);

@@ -18,6 +18,7 @@
 #include "app/gui/frame_pacing.hpp"
 #include "app/gui/gui_session.hpp"
 #include "app/gui/numbered_file.hpp"
+#include "app/gui/running_mean.hpp"
 #include "app/scene/presets.hpp"
 #include "app/scene/scene_file.hpp"
 #include "render/embedded_font.hpp"
@@ -112,10 +113,6 @@ void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
 
 
 
-// A smoothed wall time, as the simulation's (sim_loop.cpp): over ~50 samples by default.
-void smooth(double& mean_s, double sample_s, double weight = 1.0 / 50) {
-  mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) * weight;
-}
 
 GLFWwindow* open_window(const GuiOptions& o) {
   // Mesa's software renderer takes every core by default; the simulation needs one of them.

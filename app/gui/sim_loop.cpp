@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "app/cache/bed_cache.hpp"
+#include "app/gui/running_mean.hpp"
 #include "app/scene/scene_consistency.hpp"
 #include "app/scene/scene_keys.hpp"
 
@@ -14,10 +15,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// An exponential mean over about 50 calls (the first call sets it).
-void smooth(double& mean_s, double sample_s, double weight = 1.0 / 50) {
-  mean_s = mean_s == 0 ? sample_s : mean_s + (sample_s - mean_s) * weight;
-}
 
 template <class... F>
 struct Overloaded : F... {
@@ -132,8 +129,7 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   const auto on_settle = [&](const SettleProgress& p) {
     if (control_.exit.load() || control_.cancel_settle.load()) return false;
     const auto now = Clock::now();
-    if (p.steps > 0 && sim_->threads() > 1)
-      smooth(last_solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(now - last_call), 1.0 / 500);
+    if (p.steps > 0) note_step_time(last_solo, seconds(now - last_call));
     last_call = now;
     last_solo = solo_step(p.steps);
     sim_->set_solo_stepping(last_solo);  // as step_once does
@@ -268,6 +264,12 @@ bool SimulationLoop::solo_step(std::uint64_t step) const {
   return pool_loses && step % 4096 >= 256;
 }
 
+// Over ~500 steps of each kind (a few frames' worth), list rebuilds and all; nothing to tell
+// apart on one thread.
+void SimulationLoop::note_step_time(bool solo, double step_s) {
+  if (sim_->threads() > 1) smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, step_s, 1.0 / 500);
+}
+
 void SimulationLoop::step_once() {
   const auto before = Clock::now();
   if (!in_stretch_) {
@@ -293,9 +295,7 @@ void SimulationLoop::step_once() {
   }
   const auto after = Clock::now();
   smooth(status_.step_wall_s, seconds(after - before));
-  // over ~500 steps of each kind (a few frames' worth), list rebuilds and all
-  if (sim_->threads() > 1)
-    smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, seconds(after - before), 1.0 / 500);
+  note_step_time(solo, seconds(after - before));
   // Wall time of the stretch since the previous step: the step, the commands and any
   // speed-limit sleep between them (so that a limited run reports the limited rate).
   status_.run_wall_s += seconds(after - last_step_wall_);

@@ -54,7 +54,7 @@ struct SimStatus {
   double step_wall_s = 0, sample_wall_s = 0, snapshot_wall_s = 0;
   // With more than one thread: the mean step on the loop's thread alone (while the window draws a
   // frame, LoopControl::frame_drawing) and on all of them; 0 until measured. What the window's
-  // frames cost the stepping follows from the two (gui_app.cpp, pace).
+  // frames cost the stepping follows from the two (app/gui/frame_pacing.hpp).
   double solo_step_wall_s = 0, pooled_step_wall_s = 0;
   // The step's stages (core/sim/stage_times.hpp): the mean wall time per step of each over the
   // steps since the publication before (stage_mean_steps of them, at least 50: fewer are
@@ -129,6 +129,7 @@ class SimulationLoop {
   bool rebuild(const Scene& scene);
   void step_once();
   bool solo_step(std::uint64_t step) const;  // whether this step runs on the loop's thread alone
+  void note_step_time(bool solo, double step_s);  // into solo_step_wall_s or pooled_step_wall_s
   void sample();
   void note_stretch_break();
   void take_stage_means();
