@@ -6,6 +6,7 @@
 
 #include "app/cache/bed_cache.hpp"
 #include "app/commands/converge_command.hpp"
+#include "app/commands/finite_number.hpp"
 #include "app/export/liggghts_deck.hpp"
 #include "app/commands/info_commands.hpp"
 #include "app/report/report_command.hpp"
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
   auto* pictures = run_cmd->add_option_group("pictures", "frames and video (need the off-screen renderer)");
   pictures->add_option("--frames", run.frames.frames_dir, "write PNG frames of the bed into this folder");
   pictures->add_option("--frame-every", run.frames.frame_every_s, "simulated seconds between frames "
-                                                                  "(default: output.every_s)");
+                                                                  "(default: output.every_s)")
+      ->check(kFiniteNumber);
   pictures->add_option("--size", run.frames.size, "frame size WIDTHxHEIGHT in pixels")->default_val("1280x720");
   pictures->add_option("--view", run.frames.view, "camera: oblique, top or side")->default_val("oblique");
   pictures->add_option("--colour,--color", run.frames.colour, "particle colours: size, speed or height")
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
                                             "appending to its files; give the same scene and --set as before");
   stop_go->add_option("--checkpoint-every", run.checkpoint_every_s, "also write OUT/state.bin every S simulated "
                                                                      "seconds")
+      ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber);
   bool no_bed_cache = false;
   run_cmd->add_flag("--no-bed-cache", no_bed_cache, "settle the bed even if the settled-bed cache holds it, and do not "
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
   paraview->add_option("--vtk", run.vtk_dir, "write particles_*.vtu, sieve_*.vtu (the moving mesh) and "
                                              "sievelab.pvd (open it, press play) into this folder");
   paraview->add_option("--vtk-every", run.vtk_every_s, "simulated seconds between VTK dumps (default: output.every_s)")
+      ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber);
 
   std::string check_scene;
@@ -90,11 +94,14 @@ int main(int argc, char** argv) {
   CLI::App* converge_cmd = app.add_subcommand("converge", "run a scene on a ladder of time steps: error against "
                                                           "wall time (converge.csv, converge.png) in --out");
   add_scene_arguments(*converge_cmd, converge.scene, converge.sets);
-  converge_cmd->add_option("--dt", converge.dts_s, "time steps, s (default: critical x 1, 1/2, 1/4, 1/8)")->delimiter(',');
+  converge_cmd->add_option("--dt", converge.dts_s, "time steps, s (default: critical x 1, 1/2, 1/4, 1/8)")
+      ->delimiter(',')
+      ->check(kFiniteNumber);
   converge_cmd->add_option("--seeds", converge.seeds, "seeds per time step (screening scenes)")
       ->default_val(kDefaultSeeds);
   converge_cmd->add_option("--skin", converge.skins, "neighbour skins / smallest radius (default: the engine's)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(kFiniteNumber);
   converge_cmd->add_option("--threads", converge.threads, "threads of the force loop (0: all cores)")->default_val(0);
   converge_cmd->add_option("--out", converge.out_dir, "output folder")->required();
   converge_cmd->add_flag("--allow-unstable", converge.allow_unstable, "run steps above the critical one (they warn)");
@@ -179,6 +186,7 @@ int main(int argc, char** argv) {
   liggghts_cmd->add_flag("--force", export_force, "write into a non-empty --out folder that holds no earlier export "
                                                  "(replaces only the files an export wrote)");
   liggghts_cmd->add_option("--chord-error", export_chord_m, "faceting error of wires, beads and column (m)")
+      ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber)
       ->default_val(0.05e-3);
 

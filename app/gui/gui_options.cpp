@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/commands/finite_number.hpp"
 #include "app/gui/gui_keys.hpp"
 #include "render/camera.hpp"
 #include "render/colour_map.hpp"
@@ -30,20 +31,24 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
   app.add_flag("--no-bed-cache", out.no_bed_cache, "settle every bed, even one the settled-bed cache holds (see "
                                                    "sievelab run --help)");
   app.add_option("--speed-limit", out.speed_limit, "largest real-time factor (0: as fast as it goes)")
+      ->check(kFiniteNumber)
       ->check(CLI::NonNegativeNumber);
   app.add_option("--view", out.view, "camera: oblique (mouse orbit), top (blocking map) or side")->default_val(out.view);
   app.add_option("--colour,--color", out.colour, "particle colour: size, speed or height")->default_val(out.colour);
   app.add_option("--samples", out.samples, "multisampling of the 3D view (0: none; under a software renderer the bed "
                                            "is drawn without it while the run steps)")
       ->check(CLI::Range(0, 16));
-  app.add_option("--fps", out.fps, "frame cap of the window")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--fps", out.fps, "frame cap of the window")->check(kFiniteNumber)->check(CLI::Range(1.0, 240.0));
   app.add_option("--draw-cost", out.draw_cost, "while the run steps, the largest fraction of its speed that drawing "
                                                "may cost it: frames are spaced out to keep it, down to --min-fps (1: "
                                                "only --fps caps them)")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(0.01, 1.0));
   app.add_option("--min-fps", out.min_fps, "the fewest frames per second while the run steps, whatever --draw-cost")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(1.0, 240.0));
   app.add_option("--run-for", out.run_for_s, "scripted: run to this simulated time (s), then pause")
+      ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber);
   app.add_option("--screenshot", out.screenshot, "scripted: write the window as a PNG when the run is there");
   app.add_flag("--quit", out.quit, "scripted: close after the run (and the screenshot)");
@@ -62,6 +67,7 @@ int parse_gui_options(int argc, char** argv, GuiOptions& out) {
                                                  "to FILE")
       ->type_name("T,FILE");
   app.add_option("--timeout", out.timeout_s, "scripted: give up after this many wall seconds (exit 1)")
+      ->check(kFiniteNumber)
       ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);

@@ -33,6 +33,13 @@ usage)
   expect 2 "$bin" run "$scenes/drop.toml" --out o --threads -1
   expect 2 "$bin" run "$scenes/drop.toml" --out o --no-such-flag
   expect 2 "$bin" run no_such_preset --out o; mentions err.txt "no preset of that name"
+  # every floating-point option refuses what is not a finite number (NaN passes range checks)
+  for flags in "--frame-every nan --frames f" "--checkpoint-every inf" "--vtk-every nan --vtk v"; do
+    expect 2 "$bin" run "$scenes/drop.toml" --out o $flags; mentions err.txt "not a finite number"
+  done
+  expect 2 "$bin" converge "$scenes/drop.toml" --out c --dt 1e-5,nan; mentions err.txt "--dt: not a finite number: nan"
+  expect 2 "$bin" converge "$scenes/drop.toml" --out c --skin -inf; mentions err.txt "not a finite number"
+  expect 2 "$bin" export liggghts "$scenes/drop.toml" --out e --chord-error nan; mentions err.txt "not a finite number"
   [ ! -e o ] || fail "a refused run created its --out folder"
   ;;
 check)

@@ -6,6 +6,7 @@
 #                       "tsan": the lead's CI runs it in a -DSIEVELAB_SANITIZE=thread build
 #   gui_window          the real window under Xvfb in scripted mode, its screenshot checked;
 #                       label "gui"
+#   gui_options.non_finite  the window's number options refuse NaN and infinities (exit 2)
 #   gui_window_features its keys (F1, Ctrl+S), a live change's mark, the layout at 1024x768
 #                       and 1366x768, a dropped scene file; label "gui"
 #   gui_window_replay   the replay bar scrubbed back to a snapshot shown earlier shows it bit for
@@ -26,6 +27,7 @@ target_link_libraries(gui_window_test PRIVATE sievelab_gui_view GTest::gtest GTe
 target_compile_definitions(gui_window_test PRIVATE SIEVELAB_GUI_EXE="$<TARGET_FILE:sievelab-gui>"
                                                    SIEVELAB_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui_window COMMAND gui_window_test --gtest_filter=GuiWindow.*)
+add_test(NAME gui_options.non_finite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_options_test.sh $<TARGET_FILE:sievelab-gui>)
 add_test(NAME gui_window_features COMMAND gui_window_test --gtest_filter=GuiWindowKeys.*:GuiWindowLayout.*:GuiWindowDrop.*)
 add_test(NAME gui_window_replay COMMAND gui_window_test --gtest_filter=GuiWindowReplay.*)
 set_tests_properties(gui_window gui_window_features gui_window_replay PROPERTIES LABELS gui TIMEOUT 900
