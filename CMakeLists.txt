@@ -56,6 +56,28 @@ endfunction()
 # PCH and the others reuse it (a release build makes 4 instead of 15: half a minute of CPU on
 # two cores). clang refuses a PCH made with other flags outright, so there each target makes
 # its own.
+# Sets out_var when target links to wanted, directly or through the libraries it links.
+function(sievelab_links_to target wanted out_var)
+  set(found FALSE)
+  set(queue ${target})
+  set(seen "")
+  while(queue AND NOT found)
+    list(POP_FRONT queue t)
+    if(t IN_LIST seen OR NOT TARGET ${t})
+      continue()
+    endif()
+    list(APPEND seen ${t})
+    get_target_property(links ${t} LINK_LIBRARIES)
+    if(NOT links)
+      set(links "")
+    endif()
+    if(wanted IN_LIST links)
+      set(found TRUE)
+    endif()
+    list(APPEND queue ${links})
+  endwhile()
+  set(${out_var} ${found} PARENT_SCOPE)
+endfunction()
 function(sievelab_precompile_headers)
   if(NOT SIEVELAB_PCH)
     return()
@@ -77,6 +99,14 @@ function(sievelab_precompile_headers)
     if(target IN_LIST tests)
       string(APPEND kind _test)
       list(APPEND headers <gtest/gtest.h>)
+    else()
+      # GCC refuses a PCH made with a macro that the user does not define (the app's
+      # SIEVELAB_VERSION): programs of the app and programs without it are kinds apart. (The
+      # tests' owner, core_tests, defines only what every test defines.)
+      sievelab_links_to(${target} sievelab_app_lib app)
+      if(app)
+        string(APPEND kind _app)
+      endif()
     endif()
     # a target left out of `all` makes its own: reusing would make the owner's whole target
     # part of its build

@@ -15,6 +15,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(sievelab_split_probe PRIVATE Threads::Threads)
 target_include_directories(sievelab_split_probe PRIVATE ${PROJECT_SOURCE_DIR})
 sievelab_target_defaults(sievelab_split_probe)
+# it includes no Eigen and has none on its include path: no precompiled Eigen for it
+set_target_properties(sievelab_split_probe PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
