@@ -108,6 +108,18 @@ echo "mode: $([ "$quick" = 1 ] && echo "--quick (tiny windows: the tool runs; th
 "$probe" --cache-dir "$cache_dir" --mesh floor --reps 0 >/dev/null
 cpu_path=$("$probe" --cache-dir "$cache_dir" --mesh floor --timed-s 0.0001 | get cpu_path)
 echo "sievelab hot loops (cpu_path): ${cpu_path}; settled beds: ${cache_dir}; result lines: ${work}"
+# What a second thread can give the step on this host: how long a cache line takes between two
+# threads (every barrier and every pair across the blocks pays it), and each core's own speed
+# on the woven step (the step's two blocks wait for the slower core). A host whose cores
+# differ, or lie far apart, caps block 1's two-thread figure whatever the code does.
+split="${build}/bench/sievelab_split_probe"
+[ -x "$split" ] && echo "cores: $("$split" --line-only)"
+if command -v taskset >/dev/null; then
+  for c in $(seq 0 $(( $(nproc) - 1 ))); do
+    line=$(taskset -c "$c" "$probe" --cache-dir "$cache_dir" --mesh woven --threads 1 --timed-s "$([ "$quick" = 1 ] && echo 0.01 || echo 0.1)")
+    echo "core $c alone, woven step, 1 thread: realtime_factor=$(get realtime_factor <<<"$line")"
+  done
+fi
 
 # ---- 1: real-time factor of `sievelab run default` (the stepping; the bed from the cache)
 if wants 1; then
@@ -130,7 +142,8 @@ print("%.4f" % s["real_time_factor"], s.get("bed_from_cache"))' "$out/summary.js
       line=$(xvfb-run -a "$gui" --scene default --run-for "$rtf_s" --quit 2>&1 | grep 'real-time factor' | tail -1)
       wrtf=$(sed -n 's/.*real-time factor \([0-9.]*\)).*/\1/p' <<<"$line")
       fps=$(sed -n 's/.*window \([0-9.]*\) frames\/s.*/\1/p' <<<"$line")
-      echo "   round $r window: real_time_factor=${wrtf:-none} frames_per_s=${fps:-none} load1=$(load1)"
+      solo=$(sed -n 's/.*; \([0-9]*\) % of the steps on the simulation thread alone.*/\1/p' <<<"$line")
+      echo "   round $r window: real_time_factor=${wrtf:-none} frames_per_s=${fps:-none} steps_on_one_thread=${solo:-?}% load1=$(load1)"
       echo "$wrtf" >> "$work/rtf.window.txt"
       awk -v w="$wrtf" -v c="$(tail -1 "$work/rtf.2.txt")" 'BEGIN { if (w != "" && c > 0) print w / c }' >> "$work/rtf.window_ratio.txt"
     fi

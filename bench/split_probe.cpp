@@ -19,7 +19,8 @@
 // part, and each such line then has to move back. At N = 8,440 the same costs 10-20 %. Later
 // (13 December, 03:20 UTC): alone 1.52, halves 2.54 / 2.43, spaced 1.72 / 2.30, spaced with
 // thread 0 downwards 1.93 / 1.88.
-//   sievelab_split_probe [--n 844] [--gap 512] [--passes 200000] [--reps 3]
+// First it times a cache line's round trip between the two threads (--line-only: that alone).
+//   sievelab_split_probe [--n 844] [--gap 512] [--passes 200000] [--reps 3] [--line-only]
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -140,16 +141,40 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Nanoseconds for one cache line to go from one thread to the other and back: thread 0 writes
+// an odd number, thread 1 waits for it and writes the next even one, thread 0 waits for that.
+// Every barrier of the step and every pair across its blocks pays such moves, so this is what
+// the step's second thread costs it, apart from the work.
+double line_round_trip_ns(long trips) {
+  alignas(64) std::atomic<long> word{0};
+  std::thread echo([&] {
+    for (long i = 0; i < trips; ++i) {
+      while (word.load(std::memory_order_acquire) != 2 * i + 1) {}
+      word.store(2 * i + 2, std::memory_order_release);
+    }
+  });
+  const auto t0 = Clock::now();
+  for (long i = 0; i < trips; ++i) {
+    word.store(2 * i + 1, std::memory_order_release);
+    while (word.load(std::memory_order_acquire) != 2 * i + 2) {}
+  }
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  echo.join();
+  return s / static_cast<double>(trips) * 1e9;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t n = 844, gap = 512;
   long passes = 200000;
   int reps = 3;
+  bool line_only = false;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
+    if (k == "--line-only") { line_only = true; continue; }
     if (a + 1 >= argc) {
-      std::fprintf(stderr, "usage: %s [--n N] [--gap G] [--passes P] [--reps R]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--n N] [--gap G] [--passes P] [--reps R] [--line-only]\n", argv[0]);
       return 2;
     }
     const char* v = argv[++a];
@@ -160,6 +185,11 @@ int main(int argc, char** argv) {
     else { std::fprintf(stderr, "unknown option '%s'\n", k.c_str()); return 2; }
   }
   if (n < 2 || passes < 1 || reps < 1) { std::fprintf(stderr, "--n >= 2, --passes >= 1, --reps >= 1\n"); return 2; }
+  std::vector<double> trips;
+  for (int r = 0; r < reps; ++r) trips.push_back(line_round_trip_ns(100000));
+  std::printf("a cache line from one thread to the other and back: %.0f ns (median of %d runs of 100,000)\n",
+              median(trips), reps);
+  if (line_only) return 0;
   std::printf("N = %zu doubles per array (%d arrays), gap %zu doubles, %ld passes, median of %d runs\n", n, kArrays,
               gap, passes, reps);
   std::printf("%-28s %14s %14s\n", "layout", "thread 0 us", "thread 1 us");

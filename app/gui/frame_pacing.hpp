@@ -18,9 +18,16 @@ struct FramePacing {
   double min_fps = 10;     // ... but frames at least this often
 };
 
-// The largest share of the wall time frames may take; 1 while either step time is unknown (0).
+// The share of the wall time frames may take while the pool's step is not measured yet but
+// the lone thread's is (more than one thread): gaps between frames, where the pool can show
+// what it gains (SimulationLoop::note_step_time measures it only there).
+constexpr double kShareUntilPoolMeasured = 0.5;
+
+// The largest share of the wall time frames may take; 1 while the lone thread's step time is
+// unknown (0: one thread, or nothing stepped yet).
 inline double frame_share_limit(double solo_step_s, double pooled_step_s, double cost) {
-  if (solo_step_s <= 0 || pooled_step_s <= 0) return 1;
+  if (solo_step_s <= 0) return 1;
+  if (pooled_step_s <= 0) return kShareUntilPoolMeasured;
   const double gain = 1 - pooled_step_s / solo_step_s;
   return gain <= cost ? 1 : cost / gain;
 }

@@ -103,10 +103,12 @@ void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
   const double rtf = st.run_wall_s > 0 ? st.run_sim_s / st.run_wall_s : 0;
   const double sps = st.run_wall_s > 0 ? static_cast<double>(st.run_steps) / st.run_wall_s : 0;
   std::printf("sievelab-gui: scene %s, run %llu, %s: t = %.4f s simulated in %.2f s of stepping (%llu steps, %.0f steps/s, "
-              "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms to draw each\n",
+              "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms each (events to swap); "
+              "%.0f %% of the steps on the simulation thread alone\n",
               st.scene.name.c_str(), static_cast<unsigned long long>(st.run_id), to_string(st.phase), st.run_sim_s,
               st.run_wall_s, static_cast<unsigned long long>(st.run_steps), sps, rtf, st.settle_wall_s,
-              frames.frames_per_s(), frames.mean_draw_s() * 1e3);
+              frames.frames_per_s(), frames.mean_draw_s() * 1e3,
+              st.run_steps > 0 ? 100.0 * static_cast<double>(st.run_solo_steps) / static_cast<double>(st.run_steps) : 0.0);
   if (!st.error.empty()) std::printf("sievelab-gui: %s\n", st.error.c_str());
   std::fflush(stdout);
 }
@@ -291,19 +293,21 @@ void pace(GuiSession& g, Clock::time_point frame_start) {
 // One frame of the window; false when it is minimised (nothing drawn).
 bool run_frame(GuiSession& g) {
   const auto frame_start = Clock::now();
+  // the steps use one core until the swap is done: the frame's whole CPU work (events, the
+  // panels' layout, the draw) takes the other
+  g.sim.set_frame_drawing(true);
   glfwPollEvents();
   take_new_frame(g);
   handle_pending_input(g);
   int fb_w = 0, fb_h = 0;
   glfwGetFramebufferSize(g.window, &fb_w, &fb_h);
   if (fb_w <= 0 || fb_h <= 0) {
+    g.sim.set_frame_drawing(false);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     return false;
   }
   const WindowLayout layout = compute_window_layout(fb_w, fb_h, g.ui.visible);
   build_ui(g, layout);
-  const auto draw_start = Clock::now();
-  g.sim.set_frame_drawing(true);  // the steps use one core until the swap is done
   draw_bed(g, layout);
   present(g, layout, fb_w, fb_h);
   write_pictures(g, fb_w, fb_h);
@@ -311,9 +315,9 @@ bool run_frame(GuiSession& g) {
   smooth(g.times.frame_s, seconds_since(frame_start));
   glfwSwapBuffers(g.window);
   g.sim.set_frame_drawing(false);
-  // draw_s paces the frames (pace): a faster mean, which follows the bed's MSAA going off as
-  // the run starts within a few frames
-  const double drawn_s = seconds_since(draw_start);
+  // draw_s, the time the steps ran on one thread, paces the frames (pace): a faster mean, which
+  // follows the bed's MSAA going off as the run starts within a few frames
+  const double drawn_s = seconds_since(frame_start);
   smooth(g.times.draw_s, drawn_s, 1.0 / 4);
   if (g.sim.latest().status.phase == RunPhase::running) g.stepping_frames.add(Clock::now(), drawn_s);
   pace(g, frame_start);

@@ -100,12 +100,13 @@ void draw_timing_table(const SimStatus& st, const UiTimes& times) {
       {{"Simulation::step", "simulation thread: one whole step, smoothed over ~50 steps"}, st.step_wall_s},
       {{"draw bed", "UI thread: the bed drawn into the 3D view (when it is redrawn)"}, times.draw_bed_s},
       {{"UI frame", "UI thread: one frame's work (panels, overlays, bed, present), no pacing sleep"}, times.frame_s},
-      {{"frame drawing", "UI thread: a frame's GL work from the bed to the end of the swap; meanwhile the steps run on "
-                         "one thread, and frames are spaced so as to cost the stepping at most --draw-cost of its speed"},
+      {{"frame drawing", "UI thread: a frame from its events to the end of its swap; meanwhile the steps run on one "
+                         "thread, and frames are spaced so as to cost the stepping at most --draw-cost of its speed"},
        times.draw_s},
       {{"step, one thread", "simulation thread: a step while a frame is drawn (on one thread), ~500 of them"},
        st.solo_step_wall_s},
-      {{"step, all threads", "simulation thread: a step between frames (on all threads), ~500 of them"},
+      {{"step, all threads", "simulation thread: a step between frames (on all threads) once the pool is going, past the "
+                          "first 100 after a frame, ~500 of them"},
        st.pooled_step_wall_s},
   };
   constexpr int kCalls = sizeof calls / sizeof calls[0];

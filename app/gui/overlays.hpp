@@ -14,7 +14,7 @@ namespace sievelab {
 struct UiTimes {
   double frame_s = 0;     // one UI frame's work (panels, overlays, bed, present), no pacing sleep
   double draw_bed_s = 0;  // drawing the bed into the 3D view's framebuffer (when it is redrawn)
-  double draw_s = 0;      // a frame's GL work, from the bed to the end of the swap (the steps use one core)
+  double draw_s = 0;      // a frame from its events to the end of its swap (the steps use one core)
 };
 
 // What the overlays show of the snapshot on screen.

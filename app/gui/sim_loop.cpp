@@ -111,7 +111,8 @@ bool SimulationLoop::rebuild(const Scene& scene) {
   status_.warnings = sim_->warnings();
   status_.error.clear();
   status_.run_wall_s = status_.run_sim_s = status_.settle_wall_s = 0;
-  status_.run_steps = 0;
+  status_.run_steps = status_.run_solo_steps = status_.run_pooled_steps = 0;
+  status_.run_solo_wall_s = status_.run_pooled_wall_s = 0;
   status_.steps_per_second = status_.real_time_factor = 0;
   status_.run_to_s = -1;
   steps_pending_ = 0;
@@ -256,18 +257,28 @@ void SimulationLoop::note_stretch_break() { in_stretch_ = false; }
 
 // One thread while the window draws a frame (LoopControl::frame_drawing), and between frames
 // too where the pool has been measured slower than one thread (a host that runs the two vCPUs
-// unevenly, an X server still busy with the last frame): but for 256 steps in 4096, which
-// keep the pool's time current.
-bool SimulationLoop::solo_step(std::uint64_t step) const {
-  if (control_.frame_drawing.load(std::memory_order_relaxed)) return true;
+// unevenly): but for 256 steps in 4096, which keep the pool's time current. Counts the pooled
+// steps in a row (note_step_time).
+bool SimulationLoop::solo_step(std::uint64_t step) {
   const bool pool_loses = status_.solo_step_wall_s > 0 && status_.pooled_step_wall_s > status_.solo_step_wall_s;
-  return pool_loses && step % 4096 >= 256;
+  const bool solo = control_.frame_drawing.load(std::memory_order_relaxed) || (pool_loses && step % 4096 >= 256);
+  pooled_in_a_row_ = solo ? 0 : pooled_in_a_row_ + 1;
+  return solo;
 }
 
 // Over ~500 steps of each kind (a few frames' worth), list rebuilds and all; nothing to tell
-// apart on one thread.
+// apart on one thread. The pool's time is what it takes between frames once it is going: the
+// first ~100 steps after a frame or after steps on one thread take up to half as long again
+// (the workers wake, the caches fill again after the renderer), and where frames come nearly
+// back to back those would be all that it measured, too slow for the frames ever to be spaced
+// out to let the pool show its gain (frame_pacing.hpp). A step that a frame began during is
+// left out too.
 void SimulationLoop::note_step_time(bool solo, double step_s) {
-  if (sim_->threads() > 1) smooth(solo ? status_.solo_step_wall_s : status_.pooled_step_wall_s, step_s, 1.0 / 500);
+  constexpr std::uint32_t kPoolWarmupSteps = 100;
+  if (sim_->threads() <= 1) return;
+  if (solo) smooth(status_.solo_step_wall_s, step_s, 1.0 / 500);
+  else if (pooled_in_a_row_ > kPoolWarmupSteps && !control_.frame_drawing.load(std::memory_order_relaxed))
+    smooth(status_.pooled_step_wall_s, step_s, 1.0 / 500);
 }
 
 void SimulationLoop::step_once() {
@@ -296,6 +307,8 @@ void SimulationLoop::step_once() {
   const auto after = Clock::now();
   smooth(status_.step_wall_s, seconds(after - before));
   note_step_time(solo, seconds(after - before));
+  ++(solo ? status_.run_solo_steps : status_.run_pooled_steps);
+  (solo ? status_.run_solo_wall_s : status_.run_pooled_wall_s) += seconds(after - before);
   // Wall time of the stretch since the previous step: the step, the commands and any
   // speed-limit sleep between them (so that a limited run reports the limited rate).
   status_.run_wall_s += seconds(after - last_step_wall_);

@@ -56,6 +56,10 @@ struct SimStatus {
   // frame, LoopControl::frame_drawing) and on all of them; 0 until measured. What the window's
   // frames cost the stepping follows from the two (app/gui/frame_pacing.hpp).
   double solo_step_wall_s = 0, pooled_step_wall_s = 0;
+  // This run's steps of each kind and the wall time inside them (the loop's own work between
+  // steps is the rest of run_wall_s).
+  std::uint64_t run_solo_steps = 0, run_pooled_steps = 0;
+  double run_solo_wall_s = 0, run_pooled_wall_s = 0;
   // The step's stages (core/sim/stage_times.hpp): the mean wall time per step of each over the
   // steps since the publication before (stage_mean_steps of them, at least 50: fewer are
   // carried over to the next publication, and the means before them are kept meanwhile).
@@ -82,7 +86,7 @@ struct LoopControl {
   std::atomic<bool> paused{false};
   std::atomic<bool> exit{false};
   std::atomic<bool> cancel_settle{false};
-  // Set by the UI while it draws a frame: the steps meanwhile run on the simulation thread
+  // Set by the UI while it makes a frame: the steps meanwhile run on the simulation thread
   // alone (Simulation::set_solo_stepping), so that the renderer has the other cores; a software
   // GL renderer (llvmpipe) rasterises on threads of its own. The step's passes end at barriers
   // over two fixed blocks, and a worker that a frame pushes off its core in mid-pass holds the
@@ -128,7 +132,7 @@ class SimulationLoop {
   void apply(const Command& command, Scene& next, bool& rebuild);
   bool rebuild(const Scene& scene);
   void step_once();
-  bool solo_step(std::uint64_t step) const;  // whether this step runs on the loop's thread alone
+  bool solo_step(std::uint64_t step);  // whether this step runs on the loop's thread alone
   void note_step_time(bool solo, double step_s);  // into solo_step_wall_s or pooled_step_wall_s
   void sample();
   void note_stretch_break();
@@ -148,6 +152,7 @@ class SimulationLoop {
   bool was_paused_ = false;         // the pause state the last publication showed
   // timing of the stepping stretch (since the last pause, rebuild or limit change)
   bool in_stretch_ = false;
+  std::uint32_t pooled_in_a_row_ = 0;  // steps on all threads since the last on one (solo_step)
   Clock::time_point last_step_wall_{}, last_publish_wall_{}, window_start_wall_{}, limit_anchor_wall_{};
   double limit_anchor_sim_s_ = 0, window_sim_start_s_ = 0;
   std::uint64_t window_steps_ = 0;

@@ -27,7 +27,7 @@ class SimulationThread {
   bool paused() const { return control_.paused.load(); }
   // Stops the bed's settling at its next step (the run is then stopped: Reset settles again).
   void cancel_settling() { control_.cancel_settle.store(true); }
-  // Around the GL work of a frame (LoopControl::frame_drawing): the steps meanwhile use one core.
+  // Around a frame, from its events to its swap (LoopControl::frame_drawing): the steps meanwhile use one core.
   void set_frame_drawing(bool drawing) { control_.frame_drawing.store(drawing, std::memory_order_relaxed); }
 
   // UI side of the triple buffer: true when a newer frame was taken.

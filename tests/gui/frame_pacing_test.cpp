@@ -15,8 +15,17 @@ double stepping_fraction(double s, double t1, double tn) { return (s / t1 + (1 -
 TEST(FramePacing, PausedOrUnmeasuredFramesComeAtTheCap) {
   const FramePacing p{30, 0.1, 10};
   EXPECT_DOUBLE_EQ(frame_period_s(p, /*stepping=*/false, 0.040, 30e-6, 17e-6), 1.0 / 30);
-  EXPECT_DOUBLE_EQ(frame_share_limit(0, 17e-6, 0.1), 1.0);  // not measured yet
-  EXPECT_DOUBLE_EQ(frame_share_limit(30e-6, 0, 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(frame_share_limit(0, 17e-6, 0.1), 1.0);  // not measured yet (or one thread)
+  EXPECT_DOUBLE_EQ(frame_share_limit(0, 0, 0.1), 1.0);
+}
+
+// Frames back to back leave the pool no time between them to be measured in: until it is,
+// they take at most half the wall time.
+TEST(FramePacing, AnUnmeasuredPoolGetsGapsToBeMeasuredIn) {
+  const FramePacing p{30, 0.1, 2};
+  EXPECT_DOUBLE_EQ(frame_share_limit(30e-6, 0, 0.1), kShareUntilPoolMeasured);
+  EXPECT_DOUBLE_EQ(frame_period_s(p, true, 0.040, 30e-6, 0), 0.040 / kShareUntilPoolMeasured);
+  EXPECT_DOUBLE_EQ(frame_period_s(p, true, 0.010, 30e-6, 0), 1.0 / 30);  // cheap frames: the cap
 }
 
 TEST(FramePacing, APoolThatGainsLittleLeavesTheFramesAtTheCap) {

@@ -17,12 +17,13 @@ namespace sievelab {
 namespace {
 
 struct LoopFixture {
-  explicit LoopFixture(const Scene& scene, bool paused = false) : loop(scene, options(), queue, frames, control) {
+  explicit LoopFixture(const Scene& scene, bool paused = false, int threads = 1)
+      : loop(scene, options(threads), queue, frames, control) {
     control.paused.store(paused);
   }
-  static LoopOptions options() {
+  static LoopOptions options(int threads = 1) {
     LoopOptions o;
-    o.simulation.threads = 1;
+    o.simulation.threads = threads;
     return o;
   }
   const Simulation& sim() const { return *loop.simulation(); }
@@ -138,12 +139,9 @@ TEST(SimLoop, AmplitudeChangeKeepsTheMeshContinuousAndReachesTheNewAmplitude) {
 // While the window draws a frame (LoopControl::frame_drawing) the loop's steps run on its own
 // thread alone, and on the whole pool again once the frame is done.
 TEST(SimLoop, StepsRunOnTheLoopThreadAloneWhileAFrameIsDrawn) {
-  LoopOptions o = LoopFixture::options();
-  o.simulation.threads = 2;
-  CommandQueue queue;
-  SnapshotExchange frames;
-  LoopControl control;
-  SimulationLoop loop(gui_test::one_ball_on_floor(), o, queue, frames, control);
+  LoopFixture f(gui_test::one_ball_on_floor(), /*paused=*/false, /*threads=*/2);
+  SimulationLoop& loop = f.loop;
+  LoopControl& control = f.control;
   ASSERT_TRUE(loop.start());
   const ThreadPool& pool = *loop.simulation()->world().pool;
   ASSERT_EQ(pool.size(), 2);
@@ -155,6 +153,31 @@ TEST(SimLoop, StepsRunOnTheLoopThreadAloneWhileAFrameIsDrawn) {
   control.frame_drawing.store(false);
   EXPECT_TRUE(loop.tick().stepped);
   EXPECT_FALSE(pool.solo());
+}
+
+// The step times that pace the frames (app/gui/frame_pacing.hpp): one thread's from the steps
+// during frames; the pool's only from its steps between frames past the first 100 after a
+// frame (the workers waking, the caches filling again), which would otherwise be all it
+// measured where frames come nearly back to back. The run's totals count both kinds.
+TEST(SimLoop, ThePoolsStepTimeCountsOnlyOnceThePoolIsGoing) {
+  LoopFixture f(gui_test::one_ball_on_floor(), /*paused=*/false, /*threads=*/2);
+  SimulationLoop& loop = f.loop;
+  LoopControl& control = f.control;
+  ASSERT_TRUE(loop.start());
+  control.frame_drawing.store(true);
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(loop.tick().stepped);
+  EXPECT_GT(loop.status().solo_step_wall_s, 0);
+  EXPECT_EQ(loop.status().pooled_step_wall_s, 0);
+  control.frame_drawing.store(false);
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(loop.tick().stepped);
+  EXPECT_EQ(loop.status().pooled_step_wall_s, 0);  // the first 100 after the frame
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(loop.tick().stepped);
+  EXPECT_GT(loop.status().pooled_step_wall_s, 0);
+  EXPECT_EQ(loop.status().run_solo_steps, 10u);
+  EXPECT_EQ(loop.status().run_pooled_steps, 105u);
+  EXPECT_EQ(loop.status().run_steps, 115u);
+  EXPECT_GT(loop.status().run_solo_wall_s, 0);
+  EXPECT_GT(loop.status().run_pooled_wall_s, 0);
 }
 
 TEST(SimLoop, PauseSingleStepsAndRunTo) {
