@@ -85,6 +85,13 @@ double load1() {
   return l;
 }
 
+// The first block's part of the particles as the list was last cut (core/sim/block_balance.hpp:
+// 0.5 but where the threads run at different speeds).
+double first_block_share(const VerletList& list) {
+  const double n = list.block_start.back();
+  return n > 0 ? list.block_start[1] / n : 0.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -153,12 +160,13 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peer=sievelab scene=%s n=%zu scale=%d threads=%d steps=%llu dt_s=%g wall_s=%.4f "
                 "particle_steps_per_s=%.4g realtime_factor=%.4f mean_height_m=%.5f contacts_per_particle=%.3f "
-                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g list_builds=%llu peak_rss_kib=%ld load1=%.2f run=%d cpu_path=%s\n",
+                "n_end=%d cpu_s=%.3f particle_steps_per_cpu_s=%.4g list_builds=%llu peak_rss_kib=%ld load1=%.2f run=%d cpu_path=%s "
+                "first_block_share=%.3f\n",
                 mesh.c_str(), n_bed, scale, sim.threads(), static_cast<unsigned long long>(steps),
                 scene.time.dt_s, wall, particle_steps / wall, steps * scene.time.dt_s / wall, st.mean_height_m,
                 st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu,
                 static_cast<unsigned long long>(sim.world().state.neighbours.builds - builds0), ru.ru_maxrss, load1(), rep,
-                cpu_clone_in_use());
+                cpu_clone_in_use(), first_block_share(sim.world().state.neighbours));
     std::fflush(stdout);
   }
   return 0;

@@ -24,10 +24,12 @@ add_library(sievelab_core STATIC
   sim/preflight.cpp
   sim/simulation.cpp
   sim/world.cpp
-  # the step: its order (step), the passes' scheduling and pass A (step_passes), passes B and C
-  # (contact_pass), the pair constants built with the list (pair_table)
+  # the step: its order (step), the passes' scheduling and pass A (step_passes), where the
+  # blocks are cut (block_balance), passes B and C (contact_pass), the pair constants built with
+  # the list (pair_table)
   sim/step.cpp
   sim/step_passes.cpp
+  sim/block_balance.cpp
   sim/contact_pass.cpp
   sim/pair_table.cpp
   util/cpu_clones.cpp

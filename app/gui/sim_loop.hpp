@@ -89,7 +89,7 @@ struct LoopControl {
   // Set by the UI while it makes a frame: the steps meanwhile run on the simulation thread
   // alone (Simulation::set_solo_stepping), so that the renderer has the other cores; a software
   // GL renderer (llvmpipe) rasterises on threads of its own. The step's passes end at barriers
-  // over two fixed blocks, and a worker that a frame pushes off its core in mid-pass holds the
+  // over two blocks, and a worker that a frame pushes off its core in mid-pass holds the
   // barrier up for as long: beside a busy llvmpipe, two threads step slower than one. Taking
   // turns instead, the stepping has every core between frames and one during them (and one
   // between frames too where the pool is measured slower: SimulationLoop::solo_step).

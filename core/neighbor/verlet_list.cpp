@@ -10,7 +10,7 @@ namespace sievelab {
 
 int block_count(std::size_t n) {
   const std::size_t extra = n / 16384;
-  return static_cast<int>(std::min<std::size_t>(2 + 2 * extra, 64));
+  return static_cast<int>(std::min<std::size_t>(2 + 2 * extra, kMaxBlocks));
 }
 
 namespace {
@@ -151,8 +151,17 @@ void find_pairs(VerletList& list, const Particles& p, const CellGrid& g) {
 void cut_blocks(VerletList& list, std::size_t n) {
   const int blocks = block_count(n);
   list.block_start.resize(static_cast<std::size_t>(blocks) + 1);
-  for (int b = 0; b <= blocks; ++b)
-    list.block_start[b] = static_cast<std::uint32_t>(n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks));
+  const bool shared = list.block_share.size() == static_cast<std::size_t>(blocks);
+  double before = 0;  // the shares of the blocks before b
+  for (int b = 0; b <= blocks; ++b) {
+    if (!shared || b == 0 || b == blocks) {
+      list.block_start[b] = static_cast<std::uint32_t>(n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks));
+    } else {
+      before += list.block_share[b - 1];
+      const double at = std::clamp(std::round(before * static_cast<double>(n)), 0.0, static_cast<double>(n));
+      list.block_start[b] = std::max(list.block_start[b - 1], static_cast<std::uint32_t>(at));
+    }
+  }
   list.cross_begin.resize(n);
   list.cross_slot.resize(n);
   list.cross_pair.clear();

@@ -5,11 +5,13 @@
 // contact is carried over to the same two particles (renumbered by the sort).
 //
 // Blocks (for a force pass that is the same on any number of threads): the sorted particles
-// are cut into a fixed number of contiguous blocks, chosen from the particle count alone.
+// are cut into a number of contiguous blocks chosen from the particle count alone, of the
+// lengths block_share asks for (equal by default; the step sets it, core/sim/block_balance.hpp).
 // Cells are ordered with x slowest, so a block is a slab across the column and few pairs
 // cross from one block into the next. A pair whose two particles lie in one block is summed
 // straight into both particles (owner order), a "cross" pair's result goes through a slot that
-// the later block reads first; the summation order of every force is fixed by the list alone.
+// the later block reads first; the summation order of every force is fixed by the list alone,
+// wherever the blocks are cut.
 #pragma once
 #include <cstdint>
 #include <utility>
@@ -30,6 +32,9 @@ struct VerletList {
   SpacedArray<double> xi;                  // (pairs x 3) tangential history, 0 when not touching
   SpacedArray<std::uint8_t> touching;      // (pairs) xi may be non-zero (0: it is zero)
   std::vector<std::uint32_t> block_start;  // (blocks + 1) first particle of each block
+  // (blocks) each block's share of the particles at the next build, summing to 1; ignored
+  // (equal shares) unless it has one per block
+  std::vector<double> block_share;
   std::vector<std::uint32_t> cross_begin;  // (n)
   std::vector<std::uint32_t> cross_slot;   // (n) slot of i's first cross pair; the rest follow
   // cross pairs by partner: those of particle p are cross_in[cross_in_offset[p] ..
@@ -56,7 +61,8 @@ struct VerletList {
 };
 
 // Blocks for n particles: 2 up to 16,384 particles, then one more pair per 16,384 (at most
-// 64); a function of n alone, never of the thread count.
+// kMaxBlocks); a function of n alone, never of the thread count.
+inline constexpr int kMaxBlocks = 64;
 int block_count(std::size_t n);
 
 // Rebuilds the list. Particles with alive[i] == 0 are removed; the rest are reordered by cell.

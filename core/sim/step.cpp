@@ -8,10 +8,10 @@
 //   record diagnostics      the sieve's counts, the energy ledger's check
 // Forces use the half-step velocity for the dashpots (as LIGGGHTS' nve/sphere does).
 //
-// The work runs in three parallel passes over fixed blocks of particles (verlet_list.hpp):
-// A (core/sim/step_passes.cpp), B and C (core/sim/contact_pass.cpp). Pass C is specialised at
-// compile time on the scene's features (mesh kind, column, planes): what a scene does not have
-// is not in its loop.
+// The work runs in three parallel passes over blocks of particles (verlet_list.hpp, cut where
+// block_balance.hpp says): A (core/sim/step_passes.cpp), B and C (core/sim/contact_pass.cpp).
+// Pass C is specialised at compile time on the scene's features (mesh kind, column, planes):
+// what a scene does not have is not in its loop.
 //
 // With World::time_stages, each stage's wall time is summed into World::stage_times
 // (stage_times.hpp) by the thread that runs the step.
@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/sim/block_balance.hpp"
 #include "core/sim/energy.hpp"
 #include "core/sim/step_passes.hpp"
 #include "core/sim/world.hpp"
@@ -101,6 +102,7 @@ void rebuild_neighbours(World& w) {
   State& s = w.state;
   if (s.alive.size() != s.particles.size()) s.alive.assign(s.particles.size(), 1);
   if (s.particles.wall_live.size() != s.particles.size()) s.particles.wall_live.assign(s.particles.size(), kWallSlots);
+  rebalance_blocks(w.balance, s.neighbours);  // where to cut the blocks this time
   build_verlet_list(s.neighbours, s.particles, s.alive);
   build_pair_table(w);  // what each pair's contact needs that only the pair decides
 }

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/sim/block_balance.hpp"
 #include "core/sim/step_kernels.hpp"
 #include "core/sim/wall_contacts.hpp"
 #include "core/util/cpu_clones.hpp"
@@ -137,7 +138,11 @@ void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
     });
   }
   if (clock) clock->lap(Stage::pair_contacts);
+  // pass C's time per block, for the next cut (block_balance.hpp): only while the blocks run on
+  // threads of their own
+  BlockBalance* const timed = w.pool->size() > 1 && !w.pool->solo() ? &w.balance : nullptr;
   w.pool->run_tasks(blocks, [&](int b) {
+    const BlockTimer timer(timed, b);
     Guard local = parts[b];
     pass(w, pc, b, local);
     parts[b] = local;

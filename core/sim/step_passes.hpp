@@ -1,5 +1,5 @@
 // The passes that make up one step (core/sim/step.cpp calls them in the paper's order), each a
-// task over the fixed blocks of the neighbour list (verlet_list.hpp), whichever thread runs it.
+// task over the blocks of the neighbour list (verlet_list.hpp), whichever thread runs it.
 #pragma once
 #include "core/sim/world.hpp"
 

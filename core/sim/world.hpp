@@ -14,6 +14,7 @@
 #include "core/mesh/mesh.hpp"
 #include "core/model/scene.hpp"
 #include "core/neighbor/verlet_list.hpp"
+#include "core/sim/block_balance.hpp"
 #include "core/sim/cycle_blocking.hpp"
 #include "core/sim/pair_kernel.hpp"
 #include "core/sim/particles.hpp"
@@ -128,6 +129,7 @@ class World {
   std::vector<CrossResult> cross_results;
   SpacedArray<double> elastic;        // (n) elastic energy in the particle's contacts (pairs halved)
   std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
+  BlockBalance balance;               // where the next list build cuts the blocks (block_balance.hpp)
   PairTable pair_table;               // of the current list, built with it (rebuild_neighbours)
   // Run the generic force pass (every scene feature tested at run time) instead of the one
   // specialised for this scene: the same numbers, for benchmarks of what specialising saves.

@@ -73,6 +73,28 @@ TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
   EXPECT_EQ(hex(sim.state_hash()), kWoven);
 }
 
+// Where the blocks are cut follows the clock on more than one thread (core/sim/block_balance.hpp),
+// so the bits must not depend on it: cuts far from equal, kept at every rebuild (one thread:
+// nothing is timed), give the pinned hashes.
+std::uint64_t hash_with_cut(const Scene& scene, double first_share) {
+  Simulation sim(scene, SimulationOptions{1, false});
+  sim.world().state.neighbours.block_share = {first_share, 1 - first_share};
+  sim.settle();
+  for (int k = 0; k < kSteps; ++k) sim.step();
+  const VerletList& list = sim.world().state.neighbours;
+  const double n = static_cast<double>(sim.world().state.particles.size());
+  EXPECT_NEAR(list.block_start[1], first_share * n, 1.0) << "the list was cut as asked";
+  return sim.state_hash();
+}
+TEST(PinnedHash, AnyCutOfTheBlocksKeepsTheBits) {
+  EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::woven), 0.13)), kWoven);
+  EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::woven), 0.71)), kWoven);
+  EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::plate), 0.29)), kPlate);
+  EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::bead), 0.64)), kBead);
+  EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::floor), 0.22)), kFloor);
+  EXPECT_EQ(hex(hash_with_cut(pinned_bed_on_planes(), 0.75)), kPlanes);
+}
+
 // The generic pass is the yardstick of the specialised ones: the same numbers in the same
 // order, so the same pinned hash.
 TEST(GenericPass, SameBitsAsTheWovenPass) { EXPECT_EQ(hex(hash_of_run(test::small_bed(MeshKind::woven), 1, true)), kWoven); }
