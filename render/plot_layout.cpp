@@ -1,6 +1,7 @@
 #include "render/plot_layout.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -114,12 +115,45 @@ void add_markers(std::vector<PlotItem>& items, const PlotArea& area, const PlotS
   }
 }
 
-// The series as polylines clipped to the plot area, broken at non-finite points.
+// A polyline with many points per pixel column, thinned to what the column shows: in each run
+// of points that fall in one column, the first, the lowest, the highest and the last, in their
+// order. The line then covers the same pixels (each column's span from its lowest to its
+// highest point, joined to the next column where it was), and a long live curve (100 samples
+// per simulated second: 30,000 points after five minutes) costs the window a few thousand
+// segments a frame, not tens of thousands. A polyline with at most four points per column it
+// spans is left as it is.
+void thin_to_columns(std::vector<std::array<float, 2>>& pts) {
+  const auto column = [](const std::array<float, 2>& p) { return std::floor(p[0]); };
+  float lo = pts.front()[0], hi = lo;
+  for (const auto& p : pts) lo = std::min(lo, p[0]), hi = std::max(hi, p[0]);
+  if (static_cast<double>(pts.size()) <= 4.0 * (std::floor(hi) - std::floor(lo) + 1)) return;
+  std::vector<std::array<float, 2>> out;
+  out.reserve(static_cast<std::size_t>(4 * (hi - lo + 2)));
+  for (std::size_t i = 0; i < pts.size();) {
+    std::size_t j = i, low = i, high = i;
+    while (j < pts.size() && column(pts[j]) == column(pts[i])) {
+      if (pts[j][1] < pts[low][1]) low = j;
+      if (pts[j][1] > pts[high][1]) high = j;
+      ++j;
+    }
+    std::size_t keep[4] = {i, std::min(low, high), std::max(low, high), j - 1};
+    for (int k = 0; k < 4; ++k)
+      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(pts[keep[k]]);
+    i = j;
+  }
+  pts = std::move(out);
+}
+
+// The series as polylines clipped to the plot area, broken at non-finite points, and thinned
+// to the pixel columns (thin_to_columns).
 void add_curve(std::vector<PlotItem>& items, const PlotArea& area, const PlotSeries& s, PlotColour colour,
                float width_px) {
   PlotPolyline current{{}, colour, width_px};
   auto flush = [&] {
-    if (current.points_px.size() >= 2) items.push_back(current);
+    if (current.points_px.size() >= 2) {
+      thin_to_columns(current.points_px);
+      items.push_back(current);
+    }
     current.points_px.clear();
   };
   const std::size_t n = std::min(s.xs.size(), s.ys.size());

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "render/plot_presets.hpp"
 
@@ -97,6 +98,57 @@ TEST(PlotLayout, CurvesAreClippedToTheAreaAndBrokenAtGaps) {
   EXPECT_FLOAT_EQ(curves[0].points_px.front()[0], p.area.left);
   EXPECT_FLOAT_EQ(curves[0].points_px.back()[0], p.area.right);
   for (const auto& pt : curves[0].points_px) EXPECT_FLOAT_EQ(pt[1], p.area.y_to_px(0.5));
+}
+
+// A curve with far more points than the plot has pixel columns (a long live run) is thinned to
+// at most four points per column, the first, lowest, highest and last of each, in order: the
+// same pixels, a fraction of the segments. A curve with few points is left whole.
+TEST(PlotLayout, LongCurvesAreThinnedToWhatEachPixelColumnShows) {
+  PlotSpec spec = known_line();
+  PlotSeries& s = spec.series[0];
+  s.xs.clear();
+  s.ys.clear();
+  const int n = 30000;
+  for (int i = 0; i < n; ++i) {  // B(t)-like: a swing within each period, and drift
+    const double t = 2.0 * i / (n - 1);
+    s.xs.push_back(t);
+    s.ys.push_back(0.5 + 0.4 * std::sin(2 * M_PI * 60 * t) * std::cos(3 * t));
+  }
+  const PlotPrimitives p = layout_plot(spec, 600, 400);
+  std::vector<PlotPolyline> curves;
+  for (const PlotPolyline& l : items_of<PlotPolyline>(p))
+    if (l.colour.r == 1 && l.colour.g == 0) curves.push_back(l);
+  ASSERT_EQ(curves.size(), 1u);
+  const auto& kept = curves[0].points_px;
+  const double columns = std::floor(p.area.right) - std::floor(p.area.left) + 1;
+  EXPECT_LE(static_cast<double>(kept.size()), 4 * columns);
+  EXPECT_GE(static_cast<double>(kept.size()), columns);
+  // every sample lies within the span its column keeps, and the ends are kept
+  std::map<int, std::pair<float, float>> span;
+  for (const auto& pt : kept) {
+    auto [it, fresh] = span.try_emplace(static_cast<int>(std::floor(pt[0])), pt[1], pt[1]);
+    it->second.first = std::min(it->second.first, pt[1]);
+    it->second.second = std::max(it->second.second, pt[1]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const float x = p.area.x_to_px(s.xs[i]), y = p.area.y_to_px(s.ys[i]);
+    const auto it = span.find(static_cast<int>(std::floor(x)));
+    ASSERT_NE(it, span.end()) << "sample " << i << " has no column";
+    EXPECT_GE(y, it->second.first) << i;
+    EXPECT_LE(y, it->second.second) << i;
+  }
+  EXPECT_FLOAT_EQ(kept.front()[0], p.area.x_to_px(s.xs.front()));
+  EXPECT_FLOAT_EQ(kept.back()[1], p.area.y_to_px(s.ys.back()));
+  // kept in order: x never goes back
+  for (std::size_t k = 1; k < kept.size(); ++k) EXPECT_GE(kept[k][0], kept[k - 1][0]);
+  // a short curve keeps every point
+  spec.series[0] = {"short", {0, 0.5, 1, 1.5, 2}, {0.1, 0.9, 0.1, 0.9, 0.1}, {1, 0, 0, 1}};
+  const PlotPrimitives q = layout_plot(spec, 600, 400);
+  for (const PlotPolyline& l : items_of<PlotPolyline>(q)) {
+    if (l.colour.r == 1 && l.colour.g == 0) {
+      EXPECT_EQ(l.points_px.size(), 5u);
+    }
+  }
 }
 
 TEST(PlotLayout, AutomaticRangesEndOnTicksAndHoldTheData) {
