@@ -98,17 +98,20 @@ RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot,
   return o;
 }
 
+double mean_us(double wall_s, std::uint64_t steps) { return steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0; }
+
 void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
   const SimStatus& st = frame.status;
   const double rtf = st.run_wall_s > 0 ? st.run_sim_s / st.run_wall_s : 0;
   const double sps = st.run_wall_s > 0 ? static_cast<double>(st.run_steps) / st.run_wall_s : 0;
   std::printf("sievelab-gui: scene %s, run %llu, %s: t = %.4f s simulated in %.2f s of stepping (%llu steps, %.0f steps/s, "
               "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms each (events to swap); "
-              "%.0f %% of the steps on the simulation thread alone\n",
+              "%.0f %% of the steps on the simulation thread alone (%.1f us each there, %.1f us on all threads)\n",
               st.scene.name.c_str(), static_cast<unsigned long long>(st.run_id), to_string(st.phase), st.run_sim_s,
               st.run_wall_s, static_cast<unsigned long long>(st.run_steps), sps, rtf, st.settle_wall_s,
               frames.frames_per_s(), frames.mean_draw_s() * 1e3,
-              st.run_steps > 0 ? 100.0 * static_cast<double>(st.run_solo_steps) / static_cast<double>(st.run_steps) : 0.0);
+              st.run_steps > 0 ? 100.0 * static_cast<double>(st.run_solo_steps) / static_cast<double>(st.run_steps) : 0.0,
+              mean_us(st.run_solo_wall_s, st.run_solo_steps), mean_us(st.run_pooled_wall_s, st.run_pooled_steps));
   if (!st.error.empty()) std::printf("sievelab-gui: %s\n", st.error.c_str());
   std::fflush(stdout);
 }
@@ -281,8 +284,10 @@ void write_pictures(GuiSession& g, int fb_w, int fb_h) {
 // the physics shares the cores with a software renderer.
 void pace(GuiSession& g, Clock::time_point frame_start) {
   const SimFrame& frame = g.sim.latest();
+  // a pool due to be measured again is paced as one not measured yet: gaps to measure it in
+  const double pooled_s = frame.status.pool_remeasure ? 0.0 : frame.status.pooled_step_wall_s;
   const double frame_s = frame_period_s({g.options.fps, g.options.draw_cost, g.options.min_fps}, stepping(frame),
-                                        g.times.draw_s, frame.status.solo_step_wall_s, frame.status.pooled_step_wall_s);
+                                        g.times.draw_s, frame.status.solo_step_wall_s, pooled_s);
   const double spent_s = seconds_since(frame_start);
   if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
   const double since_last = seconds_since(g.last_frame);

@@ -132,7 +132,7 @@ bool SimulationLoop::rebuild(const Scene& scene) {
     const auto now = Clock::now();
     if (p.steps > 0) note_step_time(last_solo, seconds(now - last_call));
     last_call = now;
-    last_solo = solo_step(p.steps);
+    last_solo = solo_step();
     sim_->set_solo_stepping(last_solo);  // as step_once does
     // as often as while running, but never more than every 16 steps: a snapshot costs a copy
     if (p.steps % 16 == 0 && seconds(Clock::now() - last_publish_wall_) >= options_.publish_interval_s) {
@@ -255,30 +255,16 @@ SimulationLoop::Tick SimulationLoop::tick() {
 
 void SimulationLoop::note_stretch_break() { in_stretch_ = false; }
 
-// One thread while the window draws a frame (LoopControl::frame_drawing), and between frames
-// too where the pool has been measured slower than one thread (a host that runs the two vCPUs
-// unevenly): but for 256 steps in 4096, which keep the pool's time current. Counts the pooled
-// steps in a row (note_step_time).
-bool SimulationLoop::solo_step(std::uint64_t step) {
-  const bool pool_loses = status_.solo_step_wall_s > 0 && status_.pooled_step_wall_s > status_.solo_step_wall_s;
-  const bool solo = control_.frame_drawing.load(std::memory_order_relaxed) || (pool_loses && step % 4096 >= 256);
-  pooled_in_a_row_ = solo ? 0 : pooled_in_a_row_ + 1;
-  return solo;
-}
+// One thread while the window draws a frame, the pool between frames unless it loses
+// (thread_choice.hpp); the status carries what the window's pacing needs.
+bool SimulationLoop::solo_step() { return threads_.solo(control_.frame_drawing.load(std::memory_order_relaxed)); }
 
-// Over ~500 steps of each kind (a few frames' worth), list rebuilds and all; nothing to tell
-// apart on one thread. The pool's time is what it takes between frames once it is going: the
-// first ~100 steps after a frame or after steps on one thread take up to half as long again
-// (the workers wake, the caches fill again after the renderer), and where frames come nearly
-// back to back those would be all that it measured, too slow for the frames ever to be spaced
-// out to let the pool show its gain (frame_pacing.hpp). A step that a frame began during is
-// left out too.
 void SimulationLoop::note_step_time(bool solo, double step_s) {
-  constexpr std::uint32_t kPoolWarmupSteps = 100;
-  if (sim_->threads() <= 1) return;
-  if (solo) smooth(status_.solo_step_wall_s, step_s, 1.0 / 500);
-  else if (pooled_in_a_row_ > kPoolWarmupSteps && !control_.frame_drawing.load(std::memory_order_relaxed))
-    smooth(status_.pooled_step_wall_s, step_s, 1.0 / 500);
+  if (sim_->threads() <= 1) return;  // nothing to tell apart on one thread
+  threads_.note(solo, control_.frame_drawing.load(std::memory_order_relaxed), step_s);
+  status_.solo_step_wall_s = threads_.solo_step_s();
+  status_.pooled_step_wall_s = threads_.pooled_step_s();
+  status_.pool_remeasure = threads_.remeasuring();
 }
 
 void SimulationLoop::step_once() {
@@ -289,7 +275,7 @@ void SimulationLoop::step_once() {
     window_sim_start_s_ = limit_anchor_sim_s_ = sim_->time_s();
     window_steps_ = 0;
   }
-  const bool solo = solo_step(status_.run_steps);
+  const bool solo = solo_step();
   sim_->set_solo_stepping(solo);
   try {
     sim_->step();

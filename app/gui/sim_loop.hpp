@@ -14,6 +14,7 @@
 
 #include "app/gui/command_queue.hpp"
 #include "app/gui/snapshot_exchange.hpp"
+#include "app/gui/thread_choice.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace sievelab {
@@ -56,6 +57,9 @@ struct SimStatus {
   // frame, LoopControl::frame_drawing) and on all of them; 0 until measured. What the window's
   // frames cost the stepping follows from the two (app/gui/frame_pacing.hpp).
   double solo_step_wall_s = 0, pooled_step_wall_s = 0;
+  // The pool measured slower is due to be measured again: the window leaves time between its
+  // frames for that, as while the pool is not measured (app/gui/thread_choice.hpp).
+  bool pool_remeasure = false;
   // This run's steps of each kind and the wall time inside them (the loop's own work between
   // steps is the rest of run_wall_s).
   std::uint64_t run_solo_steps = 0, run_pooled_steps = 0;
@@ -92,7 +96,7 @@ struct LoopControl {
   // over two blocks, and a worker that a frame pushes off its core in mid-pass holds the
   // barrier up for as long: beside a busy llvmpipe, two threads step slower than one. Taking
   // turns instead, the stepping has every core between frames and one during them (and one
-  // between frames too where the pool is measured slower: SimulationLoop::solo_step).
+  // between frames too where the pool is measured slower: app/gui/thread_choice.hpp).
   std::atomic<bool> frame_drawing{false};
 };
 
@@ -132,8 +136,8 @@ class SimulationLoop {
   void apply(const Command& command, Scene& next, bool& rebuild);
   bool rebuild(const Scene& scene);
   void step_once();
-  bool solo_step(std::uint64_t step);  // whether this step runs on the loop's thread alone
-  void note_step_time(bool solo, double step_s);  // into solo_step_wall_s or pooled_step_wall_s
+  bool solo_step();  // whether this step runs on the loop's thread alone (threads_)
+  void note_step_time(bool solo, double step_s);  // into threads_ and the status's step times
   void sample();
   void note_stretch_break();
   void take_stage_means();
@@ -152,7 +156,7 @@ class SimulationLoop {
   bool was_paused_ = false;         // the pause state the last publication showed
   // timing of the stepping stretch (since the last pause, rebuild or limit change)
   bool in_stretch_ = false;
-  std::uint32_t pooled_in_a_row_ = 0;  // steps on all threads since the last on one (solo_step)
+  ThreadChoice threads_;  // one thread or all, step by step
   Clock::time_point last_step_wall_{}, last_publish_wall_{}, window_start_wall_{}, limit_anchor_wall_{};
   double limit_anchor_sim_s_ = 0, window_sim_start_s_ = 0;
   std::uint64_t window_steps_ = 0;

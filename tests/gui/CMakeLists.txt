@@ -1,7 +1,7 @@
 # Tests of the window (added by tests/CMakeLists.txt when the target sievelab-gui exists).
 #   gui_tests           the hand-off pieces, the simulation loop, the mouse camera, the plots'
 #                       history, the replay ring, numbered and recent files, the key table, the
-#                       frames' spacing
+#                       frames' spacing, one thread or the pool step by step
 #   gui_handoff_stress  commands hammered while a real Simulation runs on its thread; label
 #                       "tsan": the lead's CI runs it in a -DSIEVELAB_SANITIZE=thread build
 #   gui_window          the real window under Xvfb in scripted mode, its screenshot checked;
@@ -13,7 +13,7 @@
 #                       bit, and End returns to the live one; label "gui"
 add_executable(gui_tests snapshot_exchange_test.cpp command_queue_test.cpp sim_loop_test.cpp orbit_camera_test.cpp
                          run_history_test.cpp snapshot_ring_test.cpp window_files_test.cpp gui_keys_test.cpp
-                         frame_pacing_test.cpp)
+                         frame_pacing_test.cpp thread_choice_test.cpp)
 target_link_libraries(gui_tests PRIVATE sievelab_gui_sim sievelab_gui_view GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

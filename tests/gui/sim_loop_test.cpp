@@ -155,27 +155,29 @@ TEST(SimLoop, StepsRunOnTheLoopThreadAloneWhileAFrameIsDrawn) {
   EXPECT_FALSE(pool.solo());
 }
 
-// The step times that pace the frames (app/gui/frame_pacing.hpp): one thread's from the steps
-// during frames; the pool's only from its steps between frames past the first 100 after a
-// frame (the workers waking, the caches filling again), which would otherwise be all it
-// measured where frames come nearly back to back. The run's totals count both kinds.
+// The step times that pace the frames (app/gui/frame_pacing.hpp), as the loop feeds them to
+// its ThreadChoice (app/gui/thread_choice.hpp, tested on its own in thread_choice_test.cpp):
+// one thread's from the steps during frames; the pool's only from its steps between frames
+// past the first 100 after a frame; each a mean over whole windows of steps. The run's totals
+// count both kinds.
 TEST(SimLoop, ThePoolsStepTimeCountsOnlyOnceThePoolIsGoing) {
   LoopFixture f(gui_test::one_ball_on_floor(), /*paused=*/false, /*threads=*/2);
   SimulationLoop& loop = f.loop;
   LoopControl& control = f.control;
+  constexpr int kWindow = WindowedMean::kSamples, kWarmup = static_cast<int>(ThreadChoice::kPoolWarmupSteps);
   ASSERT_TRUE(loop.start());
   control.frame_drawing.store(true);
-  for (int i = 0; i < 10; ++i) ASSERT_TRUE(loop.tick().stepped);
+  for (int i = 0; i < kWindow; ++i) ASSERT_TRUE(loop.tick().stepped);
   EXPECT_GT(loop.status().solo_step_wall_s, 0);
   EXPECT_EQ(loop.status().pooled_step_wall_s, 0);
   control.frame_drawing.store(false);
-  for (int i = 0; i < 100; ++i) ASSERT_TRUE(loop.tick().stepped);
-  EXPECT_EQ(loop.status().pooled_step_wall_s, 0);  // the first 100 after the frame
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(loop.tick().stepped);
+  for (int i = 0; i < kWarmup + kWindow - 1; ++i) ASSERT_TRUE(loop.tick().stepped);
+  EXPECT_EQ(loop.status().pooled_step_wall_s, 0);  // the first 100 after the frame, and a window but one
+  ASSERT_TRUE(loop.tick().stepped);
   EXPECT_GT(loop.status().pooled_step_wall_s, 0);
-  EXPECT_EQ(loop.status().run_solo_steps, 10u);
-  EXPECT_EQ(loop.status().run_pooled_steps, 105u);
-  EXPECT_EQ(loop.status().run_steps, 115u);
+  EXPECT_EQ(loop.status().run_solo_steps, static_cast<std::uint64_t>(kWindow));
+  EXPECT_EQ(loop.status().run_pooled_steps, static_cast<std::uint64_t>(kWarmup + kWindow));
+  EXPECT_EQ(loop.status().run_steps, static_cast<std::uint64_t>(kWarmup + 2 * kWindow));
   EXPECT_GT(loop.status().run_solo_wall_s, 0);
   EXPECT_GT(loop.status().run_pooled_wall_s, 0);
 }
