@@ -6,7 +6,7 @@
 // blocks at once. Arrays allocated back to back put one core's part of an array right against
 // the other core's part of the next, and a core's hardware prefetchers run past the lines it
 // touches into lines the other core then writes: each such line moves between the cores every
-// pass ("Two threads at 844" in bench/README.md; sievelab_split_probe measures it). With a free
+// pass (bench/README.md, "Latest figures"; sievelab_split_probe measures it). With a free
 // page between arrays, the 844-sphere floor bed on two threads stepped 11-13 % faster and the
 // woven bed 13 % (one thread: the same). The stagger matters too: arrays that all start at
 // the same offset into a page alias in the L1 cache and the store buffer (4 KiB aliasing),
