@@ -284,10 +284,9 @@ void write_pictures(GuiSession& g, int fb_w, int fb_h) {
 // the physics shares the cores with a software renderer.
 void pace(GuiSession& g, Clock::time_point frame_start) {
   const SimFrame& frame = g.sim.latest();
-  // a pool due to be measured again is paced as one not measured yet: gaps to measure it in
-  const double pooled_s = frame.status.pool_remeasure ? 0.0 : frame.status.pooled_step_wall_s;
+  const SimStatus& st = frame.status;
   const double frame_s = frame_period_s({g.options.fps, g.options.draw_cost, g.options.min_fps}, stepping(frame),
-                                        g.times.draw_s, frame.status.solo_step_wall_s, pooled_s);
+                                        g.times.draw_s, st.solo_step_wall_s, st.pooled_step_wall_s, st.pool_remeasure);
   const double spent_s = seconds_since(frame_start);
   if (spent_s < frame_s) std::this_thread::sleep_for(std::chrono::duration<double>(frame_s - spent_s));
   const double since_last = seconds_since(g.last_frame);

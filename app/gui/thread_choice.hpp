@@ -13,28 +13,9 @@
 #pragma once
 #include <cstdint>
 
-namespace sievelab {
+#include "app/gui/running_mean.hpp"
 
-// A step time's mean over windows of kSamples steps: each full window moves it half way to the
-// window's mean (the first sets it). A window's mean is not thrown far by one step the host
-// preempted (2 ms among 256 steps of 25 us adds 8 us), and a stale mean gives way within a few
-// windows.
-struct WindowedMean {
-  static constexpr int kSamples = 256;
-  double mean_s = 0;  // 0 until the first window is full
-  double window_s = 0;
-  int window_n = 0;
-  // whether this sample completed a window
-  bool add(double sample_s) {
-    window_s += sample_s;
-    if (++window_n < kSamples) return false;
-    const double m = window_s / kSamples;
-    mean_s = mean_s == 0 ? m : 0.5 * (mean_s + m);
-    restart();
-    return true;
-  }
-  void restart() { window_s = 0, window_n = 0; }
-};
+namespace sievelab {
 
 class ThreadChoice {
  public:
@@ -50,8 +31,7 @@ class ThreadChoice {
   bool solo(bool frame_drawing) {
     const bool loses = pool_loses();
     if (!loses) {
-      remeasure_ = false;
-      steps_since_measured_ = 0;
+      settle_pool();
     } else if (!remeasure_ && ++steps_since_measured_ >= kRemeasureAfterSteps) {
       remeasure_ = true;
       pooled_.restart();  // a window of fresh steps only
@@ -67,8 +47,7 @@ class ThreadChoice {
     if (alone) {
       solo_.add(step_s);
     } else if (pooled_in_a_row_ > kPoolWarmupSteps && !frame_drawing && pooled_.add(step_s)) {
-      remeasure_ = false;
-      steps_since_measured_ = 0;
+      settle_pool();
     }
   }
 
@@ -79,6 +58,9 @@ class ThreadChoice {
   bool remeasuring() const { return remeasure_; }
 
  private:
+  // the pool's time is current: no remeasure due, the count to the next starts again
+  void settle_pool() { remeasure_ = false, steps_since_measured_ = 0; }
+
   WindowedMean solo_, pooled_;
   std::uint32_t pooled_in_a_row_ = 0;
   std::uint64_t steps_since_measured_ = 0;

@@ -66,8 +66,7 @@ TEST(ThreadChoice, APoolMeasuredSlowerIsMeasuredAgainInGapsTheWindowLeaves) {
   ASSERT_TRUE(c.remeasuring());
   EXPECT_EQ(alone, steps);  // the pool lost: no step on it before the remeasure
   // the window paces a pool being remeasured as one not measured: frames at most half the time
-  const double pooled_for_pacing_s = c.remeasuring() ? 0.0 : c.pooled_step_s();
-  EXPECT_DOUBLE_EQ(frame_share_limit(c.solo_step_s(), pooled_for_pacing_s, 0.1), kShareUntilPoolMeasured);
+  EXPECT_DOUBLE_EQ(frame_share_limit(c.solo_step_s(), c.pooled_step_s(), 0.1, c.remeasuring()), kShareUntilPoolMeasured);
   // in the gap the pool runs and is measured at its speed now: it wins, and keeps the steps
   const int gap = static_cast<int>(ThreadChoice::kPoolWarmupSteps) + kWindow;
   EXPECT_EQ(take_steps(c, gap, false, 40e-6, 22e-6), 0);
