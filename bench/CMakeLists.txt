@@ -1,7 +1,8 @@
-# Benchmarks (issue 7), off by default (SIEVELAB_BUILD_BENCH). Three executables:
+# Benchmarks (issue 7), off by default (SIEVELAB_BUILD_BENCH). Four executables:
 #   sievelab_bench_step   Google Benchmark of the step: particle-steps/s per scene, N, threads
 #   sievelab_step_probe   one timed run in the peers' result-line format (bench/run_bench.sh)
 #   sievelab_split_probe  what two cores pay for splitting contiguous arrays (no simulator)
+#   sievelab_render_probe one frame of the bed off-screen, whole and by part (with the renderer)
 add_library(sievelab_bench_scene STATIC bench_scene.cpp)
 target_link_libraries(sievelab_bench_scene PUBLIC sievelab_core)
 sievelab_target_defaults(sievelab_bench_scene)
@@ -17,6 +18,13 @@ target_include_directories(sievelab_split_probe PRIVATE ${PROJECT_SOURCE_DIR})
 sievelab_target_defaults(sievelab_split_probe)
 # it includes no Eigen and has none on its include path: no precompiled Eigen for it
 set_target_properties(sievelab_split_probe PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+
+if(TARGET sievelab_render)
+  add_executable(sievelab_render_probe render_probe.cpp)
+  target_link_libraries(sievelab_render_probe PRIVATE sievelab_bench_scene sievelab_render)
+  target_include_directories(sievelab_render_probe SYSTEM PRIVATE ${SIEVELAB_CLI11_INCLUDE_DIR})
+  sievelab_target_defaults(sievelab_render_probe)
+endif()
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -203,7 +203,10 @@ void SnapshotRenderer::Impl::draw_surface(const GpuMesh& mesh, const Camera& cam
   surface_program.set("u_model", model);
   surface_program.set("u_colour", colour);
   surface_program.set("u_lit", lit ? 1.0f : 0.0f);
+  // the side cut (shaders/surface.vert writes its distance); only this program clips
+  if (camera.cuts()) gl::Enable(GL_CLIP_DISTANCE0);
   mesh.draw();
+  gl::Disable(GL_CLIP_DISTANCE0);
 }
 
 SnapshotRenderer::SnapshotRenderer() : impl_(std::make_unique<Impl>()) {}
@@ -227,7 +230,8 @@ Camera SnapshotRenderer::camera_for(const Snapshot& s, const RenderOptions& o, i
   return make_camera(o.view, scene_extent(s), static_cast<float>(width_px) / static_cast<float>(std::max(1, height_px)));
 }
 
-void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width_px, int height_px) {
+void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width_px, int height_px, int x0_px,
+                            int y0_px) {
   Impl& m = *impl_;
   const Camera camera = camera_for(s, o, width_px, height_px);
   m.update_static(s);
@@ -236,7 +240,9 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   const Eigen::Matrix4f model = displacement.matrix();
   const Eigen::Vector4f mesh_colour(o.palette.mesh.x(), o.palette.mesh.y(), o.palette.mesh.z(), 1);
 
-  gl::Viewport(0, 0, width_px, height_px);
+  gl::Viewport(x0_px, y0_px, width_px, height_px);
+  gl::Enable(GL_SCISSOR_TEST);
+  gl::Scissor(x0_px, y0_px, width_px, height_px);
   gl::ClearColor(o.palette.background.x(), o.palette.background.y(), o.palette.background.z(), 1);
   gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl::Enable(GL_DEPTH_TEST);
@@ -245,9 +251,19 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   gl::Disable(GL_BLEND);
   gl::Disable(GL_CULL_FACE);
 
-  // Opaque: the sieve, its beads, the particles. A closed sieve (the woven tubes) hides its
-  // back faces unless the side cut opens it: culling them nearly halves the sieve's time under
-  // llvmpipe.
+  // Opaque: the particles, the sieve's beads, then the sieve. The spheres write their true
+  // depth (shaders/sphere.frag), so each of their fragments is shaded before its depth test;
+  // the sieve's shader writes none, so where the bed already hides it its fragments are
+  // rejected before shading (woven, 844 spheres, llvmpipe: the sieve's shading 17 M -> 5 M
+  // instructions a frame, bench/render_probe.cpp). A closed sieve (the woven tubes) hides its
+  // back faces unless the side cut opens it: culling them nearly halves the sieve's time.
+  m.set_camera(m.sphere_program, camera);
+  m.sphere_program.set("u_offset_m", Eigen::Vector3f::Zero().eval());
+  m.sphere_program.set("u_uniform_colour", Eigen::Vector4f::Zero().eval());
+  m.particles.draw();
+  m.sphere_program.set("u_offset_m", Eigen::Vector3f(0, 0, static_cast<float>(s.mesh_z_m)));
+  m.sphere_program.set("u_uniform_colour", mesh_colour);
+  m.beads.draw();
   const bool cull_sieve = m.sieve_closed && !camera.cuts();
   if (cull_sieve) {
     gl::Enable(GL_CULL_FACE);
@@ -255,13 +271,6 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   }
   m.draw_surface(m.sieve, camera, model, mesh_colour, true);
   gl::Disable(GL_CULL_FACE);
-  m.set_camera(m.sphere_program, camera);
-  m.sphere_program.set("u_offset_m", Eigen::Vector3f(0, 0, static_cast<float>(s.mesh_z_m)));
-  m.sphere_program.set("u_uniform_colour", mesh_colour);
-  m.beads.draw();
-  m.sphere_program.set("u_offset_m", Eigen::Vector3f::Zero().eval());
-  m.sphere_program.set("u_uniform_colour", Eigen::Vector4f::Zero().eval());
-  m.particles.draw();
 
   // Blocked apertures: prisms filling the clear opening through the sieve.
   m.update_highlights(s, o, scales_for(s, o));
@@ -287,6 +296,7 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
   }
   gl::DepthMask(GL_TRUE);
   gl::Disable(GL_BLEND);
+  gl::Disable(GL_SCISSOR_TEST);
 }
 
 bool SnapshotRenderer::render(const Snapshot& s, const RenderOptions& o, int width_px, int height_px, RgbaImage& out,

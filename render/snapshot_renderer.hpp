@@ -76,8 +76,11 @@ class SnapshotRenderer {
   // The scales draw() uses for this snapshot and these options.
   static FrameScales scales_for(const Snapshot& snapshot, const RenderOptions& options);
 
-  // Clears and draws into the framebuffer bound now, in viewport (0, 0, width, height).
-  void draw(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px);
+  // Clears and draws into the framebuffer bound now, in the viewport (x0, y0, width, height)
+  // (x0, y0 from its bottom-left corner); the clear is limited to that rectangle, so a window
+  // can take the bed at its view's place among its other contents.
+  void draw(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px, int x0_px = 0,
+            int y0_px = 0);
 
   // Draws off-screen and reads the frame back (RGBA, rows from the top, opaque).
   bool render(const Snapshot& snapshot, const RenderOptions& options, int width_px, int height_px,

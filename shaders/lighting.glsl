@@ -4,6 +4,14 @@
 vec3 shade(vec3 base, vec3 normal, vec3 to_eye, vec3 to_light) {
   float diffuse = max(dot(normal, to_light), 0.0);
   vec3 halfway = normalize(to_light + to_eye);
-  float specular = pow(max(dot(normal, halfway), 0.0), 64.0);
+  // x^64 by six squarings: a general pow is exp2(64 log2 x), several times dearer in a
+  // software renderer's fragment loop
+  float specular = max(dot(normal, halfway), 0.0);
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
   return base * (0.35 + 0.65 * diffuse) + vec3(0.25 * specular);
 }

@@ -43,6 +43,7 @@ set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w" S
 
 add_executable(sievelab-gui
   main.cpp
+  bed_view.cpp
   gui_options.cpp
   gui_app.cpp
   gui_input.cpp

@@ -15,6 +15,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/cache/bed_cache.hpp"
+#include "app/gui/bed_view.hpp"
 #include "app/gui/frame_pacing.hpp"
 #include "app/gui/gui_session.hpp"
 #include "app/gui/numbered_file.hpp"
@@ -27,10 +28,6 @@
 
 namespace sievelab {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The window's GL context, for the renderer (render/gl_context.hpp).
 class GlfwContext final : public GlContext {
@@ -77,26 +74,6 @@ void set_style() {
   style.WindowBorderSize = 1;
 }
 
-RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot, int width, int height) {
-  RenderOptions o;
-  o.colour_by = view.colour_by;
-  o.show_column = view.show_column;
-  o.samples = view.samples;
-  o.show_particles = view.show_particles;
-  o.show_small = view.show_small;
-  o.show_large = view.show_large;
-  if (view.cut) o.cut_y_max_m = view.cut_y_mm * 1e-3f;
-  o.highlight_plugging = view.highlight_plugging;
-  switch (view.mode) {
-    case ViewMode::orbit:
-      o.view = ViewPreset::oblique;
-      o.camera = view.orbit.camera(scene_extent(snapshot), static_cast<float>(width) / static_cast<float>(height));
-      break;
-    case ViewMode::top: o.view = ViewPreset::top; break;
-    case ViewMode::side: o.view = ViewPreset::side; break;
-  }
-  return o;
-}
 
 double mean_us(double wall_s, std::uint64_t steps) { return steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0; }
 
@@ -105,11 +82,11 @@ void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
   const double rtf = st.run_wall_s > 0 ? st.run_sim_s / st.run_wall_s : 0;
   const double sps = st.run_wall_s > 0 ? static_cast<double>(st.run_steps) / st.run_wall_s : 0;
   std::printf("sievelab-gui: scene %s, run %llu, %s: t = %.4f s simulated in %.2f s of stepping (%llu steps, %.0f steps/s, "
-              "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms each (events to swap); "
+              "real-time factor %.4f); settling %.1f s; window %.1f frames/s while the run stepped, %.1f ms each (events to swap; the bed %.1f ms of it); "
               "%.0f %% of the steps on the simulation thread alone (%.1f us each there, %.1f us on all threads)\n",
               st.scene.name.c_str(), static_cast<unsigned long long>(st.run_id), to_string(st.phase), st.run_sim_s,
               st.run_wall_s, static_cast<unsigned long long>(st.run_steps), sps, rtf, st.settle_wall_s,
-              frames.frames_per_s(), frames.mean_draw_s() * 1e3,
+              frames.frames_per_s(), frames.mean_draw_s() * 1e3, frames.mean_bed_s() * 1e3,
               st.run_steps > 0 ? 100.0 * static_cast<double>(st.run_solo_steps) / static_cast<double>(st.run_steps) : 0.0,
               mean_us(st.run_solo_wall_s, st.run_solo_steps), mean_us(st.run_pooled_wall_s, st.run_pooled_steps));
   if (!st.error.empty()) std::printf("sievelab-gui: %s\n", st.error.c_str());
@@ -132,6 +109,7 @@ GLFWwindow* open_window(const GuiOptions& o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);  // a stepping run's bed is drawn into the window (present)
   GLFWwindow* window = glfwCreateWindow(o.width_px, o.height_px, "sievelab", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "sievelab-gui: could not open a %dx%d window with OpenGL 3.3 core\n", o.width_px, o.height_px);
@@ -195,57 +173,6 @@ void build_ui(GuiSession& g, const WindowLayout& layout) {
   draw_info_overlay(c, ShownSnapshot{shown, g.contacts, g.ui.replaying}, g.times);
   draw_help_overlay(g.ui, layout);
   ImGui::Render();
-}
-
-// Whether the simulation thread is stepping (running, or settling the bed).
-bool stepping(const SimFrame& frame) {
-  return frame.status.phase == RunPhase::running || frame.status.phase == RunPhase::settling;
-}
-
-// The bed's multisampling: the view's, except while the run steps under a software renderer,
-// where 4x costs as much again as the whole frame; a bed at rest (paused, replayed) has it, and
-// so do the pictures (a screenshot's frame, a recording's).
-int bed_samples(const GuiSession& g, const SimFrame& frame, std::size_t replay) {
-  const bool picture = g.ui.screenshot_requested || g.ui.record_toggle_requested || g.recorder.recording();
-  return g.software_gl && stepping(frame) && replay == 0 && !picture ? 0 : g.view.samples;
-}
-
-// The bed, drawn again only for a new snapshot, a new camera, a new size or new multisampling.
-void draw_bed(GuiSession& g, const WindowLayout& layout) {
-  const SimFrame& frame = g.sim.latest();
-  const int w = static_cast<int>(layout.view3d.width()), h = static_cast<int>(layout.view3d.height());
-  const std::size_t replay = g.ui.replaying && !g.ring.empty() ? g.ui.replay_index + 1 : 0;
-  if (!g.renderer || frame.sequence == 0 || w <= 0 || h <= 0) return;
-  const int samples = bed_samples(g, frame, replay);
-  if (frame.sequence == g.drawn_sequence && replay == g.drawn_replay && g.view == g.drawn_view && w == g.drawn_w &&
-      h == g.drawn_h && samples == g.drawn_samples)
-    return;
-  std::string error;
-  if (!g.view_fb->ensure(w, h, samples, &error)) return;
-  const auto start = Clock::now();
-  const Snapshot& shown = shown_snapshot(g);
-  g.view_fb->bind_for_drawing();
-  g.renderer->draw(shown, render_options(g.view, shown, w, h), w, h);
-  g.view_fb->resolve();
-  gl::Finish();  // so that the time below is the drawing's, not only its queueing
-  smooth(g.times.draw_bed_s, seconds_since(start));
-  g.drawn_sequence = frame.sequence;
-  g.drawn_replay = replay;
-  g.drawn_view = g.view;
-  g.drawn_w = w;
-  g.drawn_h = h;
-  g.drawn_samples = samples;
-}
-
-void present(const GuiSession& g, const WindowLayout& layout, int fb_w, int fb_h) {
-  gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
-  gl::Viewport(0, 0, fb_w, fb_h);
-  gl::Disable(GL_SCISSOR_TEST);
-  gl::ClearColor(kPanelBackgroundRgb[0] / 255.0f, kPanelBackgroundRgb[1] / 255.0f, kPanelBackgroundRgb[2] / 255.0f, 1);
-  gl::Clear(GL_COLOR_BUFFER_BIT);
-  if (g.drawn_sequence > 0 && layout.view3d.width() > 0)
-    g.view_fb->present(static_cast<int>(layout.view3d.x0), static_cast<int>(layout.view3d.y0), fb_h);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 void note(GuiSession& g, std::string text, bool error) {
@@ -312,8 +239,8 @@ bool run_frame(GuiSession& g) {
   }
   const WindowLayout layout = compute_window_layout(fb_w, fb_h, g.ui.visible);
   build_ui(g, layout);
-  draw_bed(g, layout);
-  present(g, layout, fb_w, fb_h);
+  double bed_s = draw_bed(g, layout);
+  bed_s += present(g, layout, fb_w, fb_h);
   write_pictures(g, fb_w, fb_h);
   scripted_frame(g, fb_w, fb_h);
   smooth(g.times.frame_s, seconds_since(frame_start));
@@ -323,7 +250,7 @@ bool run_frame(GuiSession& g) {
   // follows the bed's MSAA going off as the run starts within a few frames
   const double drawn_s = seconds_since(frame_start);
   smooth(g.times.draw_s, drawn_s, 1.0 / 4);
-  if (g.sim.latest().status.phase == RunPhase::running) g.stepping_frames.add(Clock::now(), drawn_s);
+  if (g.sim.latest().status.phase == RunPhase::running) g.stepping_frames.add(Clock::now(), drawn_s, bed_s);
   pace(g, frame_start);
   return true;
 }

@@ -41,18 +41,22 @@ struct ScriptState {
 // mean drawing time (the smoothed readouts of the overlay mix in paused frames).
 struct SteppingFrames {
   int count = 0;
-  double draw_sum_s = 0;
+  double draw_sum_s = 0, bed_sum_s = 0;
   std::chrono::steady_clock::time_point first, last;
-  void add(std::chrono::steady_clock::time_point now, double draw_s) {
+  // draw_s: the frame from its events to its swap; bed_s: the bed's drawing within it (0 when
+  // the bed was not drawn again)
+  void add(std::chrono::steady_clock::time_point now, double draw_s, double bed_s) {
     if (count++ == 0) first = now;
     last = now;
     draw_sum_s += draw_s;
+    bed_sum_s += bed_s;
   }
   double frames_per_s() const {
     const double span_s = std::chrono::duration<double>(last - first).count();
     return count > 1 && span_s > 0 ? (count - 1) / span_s : 0;
   }
   double mean_draw_s() const { return count ? draw_sum_s / count : 0; }
+  double mean_bed_s() const { return count ? bed_sum_s / count : 0; }
 };
 
 struct GuiSession {
@@ -70,9 +74,10 @@ struct GuiSession {
   RecentFiles recent{RecentFiles::default_store()};
   WindowRecorder recorder;
   ViewSettings view, drawn_view;
-  std::uint64_t drawn_sequence = 0;  // of the bed in the view's framebuffer (0: none yet)
+  std::uint64_t drawn_sequence = 0;  // of the bed drawn last (0: none yet)
   std::size_t drawn_replay = 0;      // its ring index + 1 when a replayed one, else 0
   int drawn_w = 0, drawn_h = 0, drawn_samples = -1;
+  bool bed_in_window = false;        // drawn into the window (gui_app.cpp, live_software_frame), not the view's framebuffer
   bool software_gl = false;  // the window's renderer draws on the CPU (render/gl_context.hpp)
   std::vector<std::array<int, 2>> pending_keys;  // {GLFW key, mods}, from the callback or the script
   int contacts = 0;

@@ -2,8 +2,11 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <variant>
 #include <vector>
+
+#include "render/gl_api.hpp"
 
 namespace sievelab {
 namespace {
@@ -14,6 +17,35 @@ ImFont* font_for(const PlotFonts& fonts, float size_px) {
   if (fonts.title && fonts.regular && std::abs(size_px - fonts.title->FontSize) < std::abs(size_px - fonts.regular->FontSize))
     return fonts.title;
   return fonts.regular ? fonts.regular : ImGui::GetFont();
+}
+
+// A draw-list callback (ImGui's OpenGL back end calls it in its place in the list): fills the
+// command's clip rectangle with the colour packed in its user data by a scissored clear, with
+// the back end's own conversion of a clip rectangle to the framebuffer's scissor box. The back
+// end sets the scissor box again for each of its own commands.
+void clear_clip_rect(const ImDrawList*, const ImDrawCmd* cmd) {
+  const ImDrawData* data = ImGui::GetDrawData();
+  const ImVec2 offset = data->DisplayPos, scale = data->FramebufferScale;
+  const float fb_h = data->DisplaySize.y * scale.y;
+  const float x0 = (cmd->ClipRect.x - offset.x) * scale.x, y0 = (cmd->ClipRect.y - offset.y) * scale.y;
+  const float x1 = (cmd->ClipRect.z - offset.x) * scale.x, y1 = (cmd->ClipRect.w - offset.y) * scale.y;
+  if (x1 <= x0 || y1 <= y0) return;
+  gl::Scissor(static_cast<int>(x0), static_cast<int>(fb_h - y1), static_cast<int>(x1 - x0), static_cast<int>(y1 - y0));
+  const ImVec4 c = ImGui::ColorConvertU32ToFloat4(static_cast<ImU32>(reinterpret_cast<std::uintptr_t>(cmd->UserCallbackData)));
+  gl::ClearColor(c.x, c.y, c.z, 1);
+  gl::Clear(GL_COLOR_BUFFER_BIT);
+}
+
+// The plot's background: an opaque rectangle the size of the plot, filled by a clear instead
+// of two triangles. Under a software renderer ImGui's shader samples its font texture for
+// every pixel of a fill, and the two plots' backgrounds were half of all the pixels ImGui drew
+// in a frame of the default window (450,000 of 944,000). A translucent background is drawn.
+void fill_background(ImDrawList& list, ImVec2 origin, ImVec2 end, const PlotColour& colour) {
+  if (colour.a < 1) {
+    list.AddRectFilled(origin, end, to_imgui(colour));
+    return;
+  }
+  list.AddCallback(clear_clip_rect, reinterpret_cast<void*>(static_cast<std::uintptr_t>(to_imgui(colour))));
 }
 
 }  // namespace
@@ -28,7 +60,7 @@ TextWidth imgui_text_width(const PlotFonts& fonts) {
 void draw_plot(ImDrawList& list, ImVec2 origin, const PlotPrimitives& plot, const PlotFonts& fonts) {
   const ImVec2 end(origin.x + plot.width_px, origin.y + plot.height_px);
   list.PushClipRect(origin, end, true);
-  list.AddRectFilled(origin, end, to_imgui(plot.background));
+  fill_background(list, origin, end, plot.background);
   const auto at = [&](float x, float y) { return ImVec2(origin.x + x, origin.y + y); };
   std::vector<ImVec2> points;
   for (const PlotItem& item : plot.items) {

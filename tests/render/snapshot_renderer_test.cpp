@@ -233,5 +233,32 @@ TEST(SnapshotRenderer, ColumnWallTintsOnlyWhenEnabled) {
   EXPECT_LE(channel_distance(rgb(without, wall), palette.background), kExactTolerance);
 }
 
+// The side cut removes the sieve on the cut-away side and keeps it on the other: seen from
+// above with the side view's cut (y >= 0 kept), the solid floor shows only at y > 0.
+TEST(SnapshotRenderer, SideCutRemovesTheSieveOnTheCutAwaySideOnly) {
+  test::SharedGl* gl = test::shared_gl();
+  if (!gl) return;
+  Snapshot s = test::empty_snapshot();
+  s.mesh = test::paper_mesh(MeshKind::floor);
+  s.column_diameter_m = 0.2;
+  RenderOptions o = view_options(ViewPreset::top);
+  Camera camera = SnapshotRenderer::camera_for(s, o, 400, 400);
+  const Palette palette;
+  for (const bool cut : {false, true}) {
+    camera.clip_plane_world = cut ? Eigen::Vector4f(0, 1, 0, 0) : Eigen::Vector4f(0, 0, 0, 1);
+    o.camera = camera;
+    RgbaImage image;
+    ASSERT_TRUE(gl->scene->render(s, o, 400, 400, image));
+    for (const float x : {-0.05f, 0.0f, 0.05f}) {
+      const float z = static_cast<float>(s.mesh.top_z_m);
+      const Eigen::Vector2f kept = camera.project_to_pixel({x, 0.05f, z}, 400, 400);
+      const Eigen::Vector2f away = camera.project_to_pixel({x, -0.05f, z}, 400, 400);
+      EXPECT_GT(channel_distance(rgb(image, kept), palette.background), 0.1f) << "x = " << x << ", cut " << cut;
+      if (cut) EXPECT_LE(channel_distance(rgb(image, away), palette.background), kExactTolerance) << "x = " << x;
+      else EXPECT_GT(channel_distance(rgb(image, away), palette.background), 0.1f) << "x = " << x;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sievelab
