@@ -144,7 +144,8 @@ print("%.4f" % s["real_time_factor"], s.get("bed_from_cache"))' "$out/summary.js
       fps=$(sed -n 's/.*window \([0-9.]*\) frames\/s.*/\1/p' <<<"$line")
       solo=$(sed -n 's/.*; \([0-9]*\) % of the steps on the simulation thread alone.*/\1/p' <<<"$line")
       steps_us=$(sed -n 's/.*alone (\([0-9.]*\) us each there, \([0-9.]*\) us on all threads).*/solo_step_us=\1 pooled_step_us=\2/p' <<<"$line")
-      echo "   round $r window: real_time_factor=${wrtf:-none} frames_per_s=${fps:-none} steps_on_one_thread=${solo:-?}% ${steps_us:-}${steps_us:+ }load1=$(load1)"
+      frame_ms=$(sed -n 's/.*, \([0-9.]*\) ms each (events to swap; the bed \([0-9.]*\) ms of it).*/frame_ms=\1 bed_ms=\2/p' <<<"$line")
+      echo "   round $r window: real_time_factor=${wrtf:-none} frames_per_s=${fps:-none} ${frame_ms:-}${frame_ms:+ }steps_on_one_thread=${solo:-?}% ${steps_us:-}${steps_us:+ }load1=$(load1)"
       echo "$wrtf" >> "$work/rtf.window.txt"
       awk -v w="$wrtf" -v c="$(tail -1 "$work/rtf.2.txt")" 'BEGIN { if (w != "" && c > 0) print w / c }' >> "$work/rtf.window_ratio.txt"
     fi
