@@ -46,15 +46,16 @@ void append_tube_cap(TriangleMesh& out, const Eigen::Vector3f& centre, const Eig
 
 // A tube of radius r around the centre line of woven wire `index` along `axis`, closed at both
 // ends, every triangle counter-clockwise seen from outside (so back faces can be culled).
-void append_wire_tube(TriangleMesh& out, const MeshGeometry& g, int axis, int index, double clip_radius_m) {
-  // Smooth enough at 1280 px across the paper's 0.2 m column: 4 samples per pitch put the
-  // chords of the centre line's sine (wavelength 2 pitches, amplitude p ~ d/2) within
-  // p (1 - cos(pi / 8)) = 0.08 p of it, half a pixel there. A wider column (a bench bed of
+void append_wire_tube(TriangleMesh& out, const MeshGeometry& g, int axis, int index, double clip_radius_m,
+                      WireDetail detail) {
+  // The detail (wire_detail_for): the default's 4 samples per pitch put the chords of the centre
+  // line's sine (wavelength 2 pitches, amplitude p ~ d/2) within p (1 - cos(pi / 8)) = 0.08 p
+  // of it, half a pixel at 1280 px across the paper's 0.2 m column. A wider column (a bench bed of
   // 84,400 spheres in 2 m) gets fewer, since a frame shows it smaller: the detail stays about a
   // pixel, and the model about 20 MB instead of several hundred.
   const double column_scale = std::max(1.0, clip_radius_m / 0.1);
-  const int kSides = column_scale > 4 ? 4 : 8;
-  const int kSamplesPerPitch = std::max(2, static_cast<int>(std::lround(4 / column_scale)));
+  const int kSides = column_scale > 4 ? 4 : detail.sides;
+  const int kSamplesPerPitch = std::max(2, static_cast<int>(std::lround(detail.samples_per_pitch / column_scale)));
   const double offset = (index + 0.5) * g.pitch_m;  // the wire's place across the lattice
   const double half_length = half_chord(clip_radius_m, offset);
   const int samples = std::max(2, static_cast<int>(std::ceil(2 * half_length / g.pitch_m * kSamplesPerPitch)) + 1);
@@ -140,7 +141,9 @@ void TriangleMesh::add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t 
   indices.insert(indices.end(), {a, b, c});
 }
 
-SieveModel build_sieve_model(const MeshGeometry& g, double clip_radius_m) {
+WireDetail wire_detail_for(double wire_px) { return wire_px >= 6 ? WireDetail{8, 4} : WireDetail{6, 3}; }
+
+SieveModel build_sieve_model(const MeshGeometry& g, double clip_radius_m, WireDetail detail) {
   SieveModel model;
   if (g.kind == MeshKind::none) return model;
   if (g.kind == MeshKind::floor) {
@@ -154,7 +157,7 @@ SieveModel build_sieve_model(const MeshGeometry& g, double clip_radius_m) {
       const double offset = (index + 0.5) * g.pitch_m;
       const double half_length = half_chord(clip_radius_m, offset);
       if (g.kind == MeshKind::woven) {
-        append_wire_tube(model.surface, g, axis, index, clip_radius_m);
+        append_wire_tube(model.surface, g, axis, index, clip_radius_m, detail);
         model.closed = true;
       } else if (g.kind == MeshKind::plate) {
         const float a = static_cast<float>(offset - g.wire_m / 2), b = static_cast<float>(offset + g.wire_m / 2);

@@ -30,8 +30,23 @@ struct SieveModel {
   bool closed = false;
 };
 
+// How finely a woven wire's tube is cut: sides around it, samples of its centre line per pitch
+// (a wider column than the paper's 0.2 m gets fewer still: sieve_model.cpp).
+struct WireDetail {
+  int sides = 8;
+  int samples_per_pitch = 4;
+  bool operator==(const WireDetail&) const = default;
+};
+
+// The detail for woven wires `wire_px` pixels thick on screen. From 6 px up, 8 sides and 4
+// samples per pitch; thinner, 6 and 3, whose silhouette and chords of the crimped centre line
+// stray from the true tube by r (1 - cos 30 deg) = 0.13 r and p (1 - cos 30 deg) = 0.13 p (p,
+// the crimp amplitude, about r): under half a pixel there, and 57 % of the triangles (the
+// default window's frame under llvmpipe: the bed 13 % fewer instructions).
+WireDetail wire_detail_for(double wire_px);
+
 // The sieve within clip_radius_m of the axis (the column's inside), or nothing for kind none.
-SieveModel build_sieve_model(const MeshGeometry& mesh, double clip_radius_m);
+SieveModel build_sieve_model(const MeshGeometry& mesh, double clip_radius_m, WireDetail detail = {});
 
 // Open cylinder wall of the column standing on the mesh mid-plane; its triangles wind
 // counter-clockwise seen from outside.

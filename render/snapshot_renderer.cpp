@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -36,6 +37,18 @@ bool same_geometry(const MeshGeometry& a, const MeshGeometry& b) {
 double mesh_clip_radius_m(const Snapshot& s) {
   if (s.column_diameter_m > 0) return s.column_diameter_m / 2;
   return s.mesh.column_radius_m > 0 ? s.mesh.column_radius_m : 0.1;
+}
+
+// How thick the woven wires look in this frame, in pixels: a wire's diameter laid along x and
+// along y at the sieve's centre, the larger of the two projections (infinite for other kinds,
+// whose detail does not depend on it).
+double wire_px(const Snapshot& s, const Camera& camera, int width_px, int height_px) {
+  if (s.mesh.kind != MeshKind::woven) return std::numeric_limits<double>::infinity();
+  const float d = static_cast<float>(s.mesh.wire_m);
+  const Eigen::Vector2f centre = camera.project_to_pixel({0, 0, 0}, width_px, height_px);
+  const float along_x = (camera.project_to_pixel({d, 0, 0}, width_px, height_px) - centre).norm();
+  const float along_y = (camera.project_to_pixel({0, d, 0}, width_px, height_px) - centre).norm();
+  return std::max(along_x, along_y);
 }
 
 // The plane in view space: planes transform with the inverse transpose of the point map.
@@ -91,23 +104,24 @@ struct SnapshotRenderer::Impl {
   bool sieve_closed = false;  // SieveModel::closed
   MeshGeometry sieve_geometry;
   double sieve_clip_m = 0, column_radius_m = 0, column_height_m = 0;
+  WireDetail sieve_detail;
   std::vector<SphereInstance> staging;
   std::array<TriangleMesh, kDwellSteps> highlight_staging;
 
   void update_highlights(const Snapshot& s, const RenderOptions& o, const FrameScales& scales);
   void draw_highlights(const Camera& camera, const Eigen::Matrix4f& model, float alpha) const;
 
-  void update_static(const Snapshot& s);
+  void update_static(const Snapshot& s, WireDetail detail);
   void update_particles(const Snapshot& s, const RenderOptions& o, const Camera& camera);
   void set_camera(const ShaderProgram& p, const Camera& camera) const;
   void draw_surface(const GpuMesh& mesh, const Camera& camera, const Eigen::Matrix4f& model,
                     const Eigen::Vector4f& colour, bool lit) const;
 };
 
-void SnapshotRenderer::Impl::update_static(const Snapshot& s) {
+void SnapshotRenderer::Impl::update_static(const Snapshot& s, WireDetail detail) {
   const double clip = mesh_clip_radius_m(s);
-  if (!have_sieve || !same_geometry(s.mesh, sieve_geometry) || clip != sieve_clip_m) {
-    const SieveModel model = build_sieve_model(s.mesh, clip);
+  if (!have_sieve || !same_geometry(s.mesh, sieve_geometry) || clip != sieve_clip_m || !(detail == sieve_detail)) {
+    const SieveModel model = build_sieve_model(s.mesh, clip, detail);
     sieve.upload(model.surface);
     sieve_closed = model.closed;
     std::vector<SphereInstance> bead_instances;
@@ -115,6 +129,7 @@ void SnapshotRenderer::Impl::update_static(const Snapshot& s) {
     beads.upload(bead_instances, GL_STATIC_DRAW);  // coloured and displaced by uniforms
     sieve_geometry = s.mesh;
     sieve_clip_m = clip;
+    sieve_detail = detail;
     have_sieve = true;
   }
   const double radius = s.column_diameter_m / 2;
@@ -225,6 +240,10 @@ std::unique_ptr<SnapshotRenderer> SnapshotRenderer::create(std::string* error) {
   return r;
 }
 
+WireDetail SnapshotRenderer::wire_detail(const Snapshot& s, const Camera& camera, int width_px, int height_px) {
+  return wire_detail_for(wire_px(s, camera, width_px, height_px));
+}
+
 Camera SnapshotRenderer::camera_for(const Snapshot& s, const RenderOptions& o, int width_px, int height_px) {
   if (o.camera) return *o.camera;
   return make_camera(o.view, scene_extent(s), static_cast<float>(width_px) / static_cast<float>(std::max(1, height_px)));
@@ -234,7 +253,7 @@ void SnapshotRenderer::draw(const Snapshot& s, const RenderOptions& o, int width
                             int y0_px) {
   Impl& m = *impl_;
   const Camera camera = camera_for(s, o, width_px, height_px);
-  m.update_static(s);
+  m.update_static(s, wire_detail(s, camera, width_px, height_px));
   m.update_particles(s, o, camera);
   Eigen::Affine3f displacement(Eigen::Translation3f(0, 0, static_cast<float>(s.mesh_z_m)));
   const Eigen::Matrix4f model = displacement.matrix();

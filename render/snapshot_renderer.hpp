@@ -20,6 +20,7 @@
 #include "render/camera.hpp"
 #include "render/colour_map.hpp"
 #include "render/image.hpp"
+#include "render/sieve_model.hpp"
 
 namespace sievelab {
 
@@ -75,6 +76,9 @@ class SnapshotRenderer {
 
   // The scales draw() uses for this snapshot and these options.
   static FrameScales scales_for(const Snapshot& snapshot, const RenderOptions& options);
+  // The woven wires' tessellation draw() uses for this frame: finer the thicker they look
+  // (render/sieve_model.hpp, wire_detail_for).
+  static WireDetail wire_detail(const Snapshot& snapshot, const Camera& camera, int width_px, int height_px);
 
   // Clears and draws into the framebuffer bound now, in the viewport (x0, y0, width, height)
   // (x0, y0 from its bottom-left corner); the clear is limited to that rectangle, so a window
