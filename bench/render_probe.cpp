@@ -90,10 +90,9 @@ int main(int argc, char** argv) {
       {"without column", [](RenderOptions& o) { o.show_column = false; }},
       {"without overlay", [](RenderOptions& o) { o.blocked_overlay_in_bed_views = false; }},
   };
-  const double clip_radius_m = snapshot.column_diameter_m > 0 ? snapshot.column_diameter_m / 2 : 0.1;
   const Camera camera = SnapshotRenderer::camera_for(snapshot, RenderOptions{}, width, height);
-  const SieveModel sieve =
-      build_sieve_model(snapshot.mesh, clip_radius_m, SnapshotRenderer::wire_detail(snapshot, camera, width, height));
+  const SieveModel sieve = build_sieve_model(snapshot.mesh, SnapshotRenderer::sieve_clip_radius_m(snapshot),
+                                             SnapshotRenderer::wire_detail(snapshot, camera, width, height));
   std::printf("render probe: mesh %s (%zu triangles, %zu beads), %d particles, %d x %d px, %d samples, %d frames each (%s)\n",
               mesh.c_str(), sieve.surface.indices.size() / 3, sieve.beads.size(), sim.particle_count(), width, height,
               samples, frames, reinterpret_cast<const char*>(gl::GetString(GL_RENDERER)));

@@ -32,12 +32,6 @@ bool same_geometry(const MeshGeometry& a, const MeshGeometry& b) {
          a.beads_per_side == b.beads_per_side && a.bead_spacing_m == b.bead_spacing_m;
 }
 
-// Apertures count inside the column; draw the sieve out to its wall (or to the countable
-// circle without a column size).
-double mesh_clip_radius_m(const Snapshot& s) {
-  if (s.column_diameter_m > 0) return s.column_diameter_m / 2;
-  return s.mesh.column_radius_m > 0 ? s.mesh.column_radius_m : 0.1;
-}
 
 // How thick the woven wires look in this frame, in pixels: a wire's diameter laid along x and
 // along y at the sieve's centre, the larger of the two projections (infinite for other kinds,
@@ -119,7 +113,7 @@ struct SnapshotRenderer::Impl {
 };
 
 void SnapshotRenderer::Impl::update_static(const Snapshot& s, WireDetail detail) {
-  const double clip = mesh_clip_radius_m(s);
+  const double clip = sieve_clip_radius_m(s);
   if (!have_sieve || !same_geometry(s.mesh, sieve_geometry) || clip != sieve_clip_m || !(detail == sieve_detail)) {
     const SieveModel model = build_sieve_model(s.mesh, clip, detail);
     sieve.upload(model.surface);
@@ -181,7 +175,7 @@ void SnapshotRenderer::Impl::update_highlights(const Snapshot& s, const RenderOp
   }
   const float side = static_cast<float>(s.mesh.aperture_m);
   const auto [z0, z1] = aperture_mark_span_m(s.mesh);
-  const float radius = static_cast<float>(mesh_clip_radius_m(s));
+  const float radius = static_cast<float>(sieve_clip_radius_m(s));
   for (const ApertureState& a : s.apertures) {
     if (!a.blocked) continue;
     int g = 0;
@@ -238,6 +232,12 @@ std::unique_ptr<SnapshotRenderer> SnapshotRenderer::create(std::string* error) {
     return nullptr;
   }
   return r;
+}
+
+// Apertures count inside the column, so the sieve is drawn out to its wall.
+double SnapshotRenderer::sieve_clip_radius_m(const Snapshot& s) {
+  if (s.column_diameter_m > 0) return s.column_diameter_m / 2;
+  return s.mesh.column_radius_m > 0 ? s.mesh.column_radius_m : 0.1;
 }
 
 WireDetail SnapshotRenderer::wire_detail(const Snapshot& s, const Camera& camera, int width_px, int height_px) {

@@ -79,6 +79,9 @@ class SnapshotRenderer {
   // The woven wires' tessellation draw() uses for this frame: finer the thicker they look
   // (render/sieve_model.hpp, wire_detail_for).
   static WireDetail wire_detail(const Snapshot& snapshot, const Camera& camera, int width_px, int height_px);
+  // How far from the axis the sieve is drawn: out to the column's wall, or to the mesh's
+  // countable circle without a column size.
+  static double sieve_clip_radius_m(const Snapshot& snapshot);
 
   // Clears and draws into the framebuffer bound now, in the viewport (x0, y0, width, height)
   // (x0, y0 from its bottom-left corner); the clear is limited to that rectangle, so a window

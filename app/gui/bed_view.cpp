@@ -64,15 +64,11 @@ void note_bed_drawn(GuiSession& g, std::uint64_t sequence, std::size_t replay, i
   g.bed_in_window = into_window;
 }
 
-}  // namespace
-
-double draw_bed(GuiSession& g, const WindowLayout& layout) {
-  const SimFrame& frame = g.sim.latest();
-  const int w = static_cast<int>(layout.view3d.width()), h = static_cast<int>(layout.view3d.height());
-  const std::size_t replay = replay_shown(g);
-  if (!g.renderer || frame.sequence == 0 || w <= 0 || h <= 0 || live_software_frame(g, frame, replay)) return 0;
+// The bed into the view's framebuffer, drawn again only for a new snapshot, a new camera, a new
+// size or new multisampling; the seconds its drawing took (0: not drawn).
+double draw_bed_into_view_framebuffer(GuiSession& g, std::uint64_t sequence, std::size_t replay, int w, int h) {
   const int samples = g.view.samples;
-  if (!g.bed_in_window && frame.sequence == g.drawn_sequence && replay == g.drawn_replay && g.view == g.drawn_view &&
+  if (!g.bed_in_window && sequence == g.drawn_sequence && replay == g.drawn_replay && g.view == g.drawn_view &&
       w == g.drawn_w && h == g.drawn_h && samples == g.drawn_samples)
     return 0;
   std::string error;
@@ -84,31 +80,42 @@ double draw_bed(GuiSession& g, const WindowLayout& layout) {
   g.view_fb->resolve();
   gl::Finish();  // so that the time below is the drawing's, not only its queueing
   const double drawn_s = seconds_since(start);
-  note_bed_drawn(g, frame.sequence, replay, w, h, samples, false, drawn_s);
+  note_bed_drawn(g, sequence, replay, w, h, samples, false, drawn_s);
   return drawn_s;
 }
 
+// The bed straight into the window (bound now) at the view's place; the seconds it took.
+double draw_bed_into_window(GuiSession& g, const PixelRect& view, int fb_h, std::uint64_t sequence) {
+  const int w = static_cast<int>(view.width()), h = static_cast<int>(view.height());
+  const auto start = Clock::now();
+  const Snapshot& shown = shown_snapshot(g);
+  g.renderer->draw(shown, render_options(g.view, shown, w, h), w, h, static_cast<int>(view.x0),
+                   fb_h - static_cast<int>(view.y0) - h);  // GL counts window rows from the bottom
+  gl::Finish();
+  const double drawn_s = seconds_since(start);
+  note_bed_drawn(g, sequence, 0, w, h, 0, true, drawn_s);
+  return drawn_s;
+}
+
+}  // namespace
+
 double present(GuiSession& g, const WindowLayout& layout, int fb_w, int fb_h) {
+  const SimFrame& frame = g.sim.latest();
+  const PixelRect& view = layout.view3d;
+  const int w = static_cast<int>(view.width()), h = static_cast<int>(view.height());
+  const std::size_t replay = replay_shown(g);
+  const bool bed = g.renderer && frame.sequence > 0 && w > 0 && h > 0;
+  const bool into_window = bed && live_software_frame(g, frame, replay);
+  double bed_s = 0;
+  if (bed && !into_window) bed_s = draw_bed_into_view_framebuffer(g, frame.sequence, replay, w, h);
   gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl::Viewport(0, 0, fb_w, fb_h);
   gl::Disable(GL_SCISSOR_TEST);
   gl::ClearColor(kPanelBackgroundRgb[0] / 255.0f, kPanelBackgroundRgb[1] / 255.0f, kPanelBackgroundRgb[2] / 255.0f, 1);
   gl::Clear(GL_COLOR_BUFFER_BIT);
-  const SimFrame& frame = g.sim.latest();
-  const PixelRect& view = layout.view3d;
-  const int w = static_cast<int>(view.width()), h = static_cast<int>(view.height());
-  double bed_s = 0;
-  if (g.renderer && frame.sequence > 0 && w > 0 && h > 0 && live_software_frame(g, frame, replay_shown(g))) {
-    const auto start = Clock::now();
-    const Snapshot& shown = shown_snapshot(g);
-    g.renderer->draw(shown, render_options(g.view, shown, w, h), w, h, static_cast<int>(view.x0),
-                     fb_h - static_cast<int>(view.y0) - h);  // GL counts window rows from the bottom
-    gl::Finish();
-    bed_s = seconds_since(start);
-    note_bed_drawn(g, frame.sequence, 0, w, h, 0, true, bed_s);
-  } else if (g.drawn_sequence > 0 && !g.bed_in_window && w > 0) {
+  if (into_window) bed_s = draw_bed_into_window(g, view, fb_h, frame.sequence);
+  else if (g.drawn_sequence > 0 && !g.bed_in_window && w > 0)
     g.view_fb->present(static_cast<int>(view.x0), static_cast<int>(view.y0), fb_h);
-  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return bed_s;
 }

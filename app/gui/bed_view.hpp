@@ -19,13 +19,10 @@ bool stepping(const SimFrame& frame);
 // The renderer's options for the window's view settings.
 RenderOptions render_options(const ViewSettings& view, const Snapshot& snapshot, int width, int height);
 
-// The bed into the view's framebuffer, drawn again only for a new snapshot, a new camera, a new
-// size or new multisampling; the seconds its drawing took (0: not drawn here).
-double draw_bed(GuiSession& session, const WindowLayout& layout);
-
-// The window's contents under the panels: their background, the bed (drawn here for a stepping
-// run under a software renderer, else copied from the view's framebuffer), then ImGui's draw
-// lists. The seconds the bed's drawing took here (0: copied).
+// The window's contents under the panels: their background, the bed, then ImGui's draw lists.
+// The bed is drawn straight into the window for a stepping run under a software renderer;
+// otherwise into the view's framebuffer (again only for a new snapshot, camera, size or
+// multisampling) and copied. The seconds the bed's drawing took (0: only copied).
 double present(GuiSession& session, const WindowLayout& layout, int fb_w, int fb_h);
 
 }  // namespace sievelab

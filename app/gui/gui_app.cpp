@@ -74,7 +74,6 @@ void set_style() {
   style.WindowBorderSize = 1;
 }
 
-
 double mean_us(double wall_s, std::uint64_t steps) { return steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0; }
 
 void print_summary(const SimFrame& frame, const SteppingFrames& frames) {
@@ -239,8 +238,7 @@ bool run_frame(GuiSession& g) {
   }
   const WindowLayout layout = compute_window_layout(fb_w, fb_h, g.ui.visible);
   build_ui(g, layout);
-  double bed_s = draw_bed(g, layout);
-  bed_s += present(g, layout, fb_w, fb_h);
+  const double bed_s = present(g, layout, fb_w, fb_h);
   write_pictures(g, fb_w, fb_h);
   scripted_frame(g, fb_w, fb_h);
   smooth(g.times.frame_s, seconds_since(frame_start));

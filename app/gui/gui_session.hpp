@@ -77,7 +77,7 @@ struct GuiSession {
   std::uint64_t drawn_sequence = 0;  // of the bed drawn last (0: none yet)
   std::size_t drawn_replay = 0;      // its ring index + 1 when a replayed one, else 0
   int drawn_w = 0, drawn_h = 0, drawn_samples = -1;
-  bool bed_in_window = false;        // drawn into the window (gui_app.cpp, live_software_frame), not the view's framebuffer
+  bool bed_in_window = false;        // drawn into the window (bed_view.cpp, live_software_frame), not the view's framebuffer
   bool software_gl = false;  // the window's renderer draws on the CPU (render/gl_context.hpp)
   std::vector<std::array<int, 2>> pending_keys;  // {GLFW key, mods}, from the callback or the script
   int contacts = 0;
