@@ -11,6 +11,11 @@
 //             own, a free page after it, its start staggered), walked upwards by both threads
 //   spaced, thread 0 downwards   the step's layout since 13 December 2026: thread 0 walks its
 //             half from the middle down, away from thread 1's (as the step's order-free loops do)
+//   cut on a page boundary   contiguous, each array placed so that thread 1's half starts a page
+//             (whether the prefetchers stop at a page: they do not, and every array then starts
+//             at the same offset into a page)
+//   cut near a page boundary   the same, thread 1's half starting 64 k bytes before a page's end
+//             for array k (k mod 8)
 // and, as the yardstick, one thread updating its half alone. It prints microseconds per pass
 // per thread (median over --reps runs of the mean over the passes). On the project's VM (2 vCPUs
 // of an AMD EPYC, Zen 5), N = 844: alone 1.64 us, halves 2.93 / 2.82, separate 2.84 / 2.72,
@@ -18,7 +23,9 @@
 // cores' hardware prefetchers run kilobytes past what a thread touches, into the other core's
 // part, and each such line then has to move back. At N = 8,440 the same costs 10-20 %. Later
 // (13 December, 03:20 UTC): alone 1.52, halves 2.54 / 2.43, spaced 1.72 / 2.30, spaced with
-// thread 0 downwards 1.93 / 1.88.
+// thread 0 downwards 1.93 / 1.88. On 25 December (13:50 UTC): alone 1.51, halves 2.42 / 2.42,
+// gapped 1.58 / 1.55, spaced 1.75 / 2.32, spaced with thread 0 downwards 1.85 / 1.82, cut on a
+// page boundary 2.33 / 3.04, near one 1.69 / 2.38: only free memory between the parts helps.
 // First it times a cache line's round trip between the two threads (--line-only: that alone).
 //   sievelab_split_probe [--n 844] [--gap 512] [--passes 200000] [--reps 3] [--line-only]
 #include <algorithm>
@@ -26,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -71,6 +79,22 @@ std::vector<Part> layout(const std::string& kind, std::size_t n, std::size_t gap
                          std::vector<sievelab::SpacedArray<double>>& spaced) {
   std::vector<Part> parts(2);
   const std::size_t half = n / 2;
+  if (kind == "page_cut" || kind == "page_cut_staggered") {
+    // one contiguous array each, placed so that element `half` starts a page (staggered: lies
+    // 64 k bytes before a page's end for array k, k < 8)
+    store.reserve(kArrays);
+    for (int k = 0; k < kArrays; ++k) {
+      store.emplace_back(n + 3 * 512, 1e-3 * k);
+      const auto base = reinterpret_cast<std::uintptr_t>(store.back().data());
+      const std::uintptr_t cut_at = (base + half * 8 + 4095) / 4096 * 4096 + 4096 -
+                                    (kind == "page_cut" ? 0 : 64 * (k % 8));
+      parts[0].a[k] = parts[1].a[k] = reinterpret_cast<double*>(cut_at - half * 8);
+    }
+    parts[0].begin = 0;
+    parts[0].end = parts[1].begin = half;
+    parts[1].end = n;
+    return parts;
+  }
   if (kind == "spaced" || kind == "spaced_down") {
     parts[0].down = kind == "spaced_down";
     spaced.reserve(kArrays);
@@ -196,7 +220,8 @@ int main(int argc, char** argv) {
   struct Case { const char* name; const char* kind; int threads; };
   for (const Case c : {Case{"one thread, its half alone", "halves", 1}, Case{"halves (the step's layout)", "halves", 2},
                        Case{"gapped", "gapped", 2}, Case{"separate", "separate", 2}, Case{"spaced", "spaced", 2},
-                       Case{"spaced, thread 0 downwards", "spaced_down", 2}}) {
+                       Case{"spaced, thread 0 downwards", "spaced_down", 2},
+                       Case{"cut on a page boundary", "page_cut", 2}, Case{"cut near a page boundary", "page_cut_staggered", 2}}) {
     std::vector<double> t0, t1;
     for (int r = 0; r < reps; ++r) {
       std::vector<std::vector<double>> store;

@@ -6,8 +6,9 @@
 //      partner of, then for each owner i its pairs inside the block, summed straight into i and
 //      its partner (Newton's third law, the partner's sum is not final until its own turn), its
 //      own cross slots, gravity, walls and mesh; then the second kick and the sieve's checks.
-// Only pairs in contact are evaluated (a distance test first); the summation order of every
-// sum is fixed by the list, never by the thread count, so 1 and 2 threads agree bit for bit.
+// Only pairs in contact are evaluated (a distance test first; in pass C a scan of its own,
+// next_pair_to_evaluate); the summation order of every sum is fixed by the list, never by the
+// thread count, so 1 and 2 threads agree bit for bit.
 #include "core/sim/step_passes.hpp"
 
 #include <vector>
@@ -56,8 +57,10 @@ inline void start_with_cross_partners(const World& w, const View& v, std::uint32
 inline void add_block_pairs(const View& v, const ContactLaw& law, const PairTableView& constants, double dt,
                             std::uint32_t i, std::uint32_t begin, Sums& own, PairSums* __restrict sums, long id,
                             Guard& guard) {
-  const double r = v.radius[i];
-  for (std::uint32_t k = v.offset[i]; k < v.cross_begin[i]; ++k) {
+  const double r = v.radius[i], xi = v.x[i], yi = v.y[i], zi = v.z[i];
+  const std::uint32_t end = v.cross_begin[i];
+  for (std::uint32_t k = next_pair_to_evaluate(v, xi, yi, zi, r, v.offset[i], end); k < end;
+       k = next_pair_to_evaluate(v, xi, yi, zi, r, k + 1, end)) {
     const std::uint32_t j = v.partner[k];
     PairResult pr;
     if (!pair_contact(v, law, constants.get(k), dt, i, j, k, pr)) continue;

@@ -67,6 +67,24 @@ struct PairResult {
   double overlap;
 };
 
+// The first of pairs [k, end) of owner i (at xi, yi, zi, radius ri) that touches or still holds
+// a spring (its contact ended this step), else end: the pairs pair_contact has work for. The
+// same distance test as pair_contact's, in a loop of its own so that its few pointers stay in
+// registers (inside the pass's loop they are spilled and reloaded for every listed pair).
+inline std::uint32_t next_pair_to_evaluate(const View& p, double xi, double yi, double zi, double ri, std::uint32_t k,
+                                           std::uint32_t end) {
+  const double *__restrict x = p.x, *__restrict y = p.y, *__restrict z = p.z, *__restrict radius = p.radius;
+  const std::uint32_t* __restrict partner = p.partner;
+  const std::uint8_t* __restrict touching = p.touching;
+  for (; k < end; ++k) {
+    const std::uint32_t j = partner[k];
+    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+    const double rsum = ri + radius[j];
+    if (!(dx * dx + dy * dy + dz * dz >= rsum * rsum) || touching[k]) return k;  // (as pair_contact: a NaN is evaluated)
+  }
+  return end;
+}
+
 // Particle-particle contact of the pair k = (i, j) (pair_kernel.hpp: hertz_mindlin's numbers);
 // false when not touching.
 inline bool pair_contact(const View& p, const ContactLaw& law, const PairConstants& pc, double dt, std::uint32_t i,
