@@ -154,7 +154,9 @@ void cut_blocks(VerletList& list, std::size_t n) {
   const bool shared = list.block_share.size() == static_cast<std::size_t>(blocks);
   double before = 0;  // the shares of the blocks before b
   for (int b = 0; b <= blocks; ++b) {
-    if (!shared || b == 0 || b == blocks) {
+    if (list.one_block) {
+      list.block_start[b] = b == 0 ? 0 : static_cast<std::uint32_t>(n);
+    } else if (!shared || b == 0 || b == blocks) {
       list.block_start[b] = static_cast<std::uint32_t>(n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks));
     } else {
       before += list.block_share[b - 1];

@@ -6,7 +6,8 @@
 //
 // Blocks (for a force pass that is the same on any number of threads): the sorted particles
 // are cut into a number of contiguous blocks chosen from the particle count alone, of the
-// lengths block_share asks for (equal by default; the step sets it, core/sim/block_balance.hpp).
+// lengths block_share asks for (equal by default; the step sets it, core/sim/block_balance.hpp),
+// or with one_block all in the first (the step's choice for a pool of one thread).
 // Cells are ordered with x slowest, so a block is a slab across the column and few pairs
 // cross from one block into the next. A pair whose two particles lie in one block is summed
 // straight into both particles (owner order), a "cross" pair's result goes through a slot that
@@ -35,6 +36,9 @@ struct VerletList {
   // (blocks) each block's share of the particles at the next build, summing to 1; ignored
   // (equal shares) unless it has one per block
   std::vector<double> block_share;
+  // every particle in the first block, the others empty (set by the step for a pool of one
+  // thread: with nothing to split, a cut only adds cross pairs and pass B); before block_share
+  bool one_block = false;
   std::vector<std::uint32_t> cross_begin;  // (n)
   std::vector<std::uint32_t> cross_slot;   // (n) slot of i's first cross pair; the rest follow
   // cross pairs by partner: those of particle p are cross_in[cross_in_offset[p] ..

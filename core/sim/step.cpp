@@ -102,7 +102,10 @@ void rebuild_neighbours(World& w) {
   State& s = w.state;
   if (s.alive.size() != s.particles.size()) s.alive.assign(s.particles.size(), 1);
   if (s.particles.wall_live.size() != s.particles.size()) s.particles.wall_live.assign(s.particles.size(), kWallSlots);
-  rebalance_blocks(w.balance, s.neighbours);  // where to cut the blocks this time
+  // where to cut the blocks this time; one thread runs them all: one block (the bits are the
+  // same for any cut, PinnedHash.AnyCutOfTheBlocksKeepsTheBits)
+  s.neighbours.one_block = w.pool->size() == 1;
+  rebalance_blocks(w.balance, s.neighbours);
   build_verlet_list(s.neighbours, s.particles, s.alive);
   build_pair_table(w);  // what each pair's contact needs that only the pair decides
 }

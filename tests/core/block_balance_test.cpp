@@ -75,17 +75,33 @@ TEST(BlockBalance, BlocksNotAllTimedKeepTheirShares) {
 TEST(BlockBalance, TheListCutsWhereTheSharesSay) {
   Scene scene = test::empty_scene();
   for (int i = 0; i < 10; ++i) scene.particle.push_back(test::ball(0.02 * i, 0, 0.01, 0, 0, 0, 0.01));
-  Simulation sim(scene, SimulationOptions{1, false});
+  Simulation sim(scene, SimulationOptions{2, false});
+  sim.set_solo_stepping(true);
   World& w = sim.world();
+  w.balance = BlockBalance{};  // (the first forces ran on both threads, timed)
   VerletList& list = w.state.neighbours;
   ASSERT_EQ(list.blocks(), 2);
   EXPECT_EQ(list.block_start, (std::vector<std::uint32_t>{0, 5, 10}));
   list.block_share = {0.3, 0.7};
-  rebuild_neighbours(w);  // (one thread: nothing timed, the shares stay)
+  rebuild_neighbours(w);  // (steps on one thread of the two: nothing timed, the shares stay)
   EXPECT_EQ(list.block_start, (std::vector<std::uint32_t>{0, 3, 10}));
   list.block_share = {0.5, 0.25, 0.25};  // three shares for two blocks: equal
   rebuild_neighbours(w);
   EXPECT_EQ(list.block_start, (std::vector<std::uint32_t>{0, 5, 10}));
+}
+
+// A pool of one thread has nothing to split: every particle in the first block, whatever the
+// shares say.
+TEST(BlockBalance, OneThreadOneBlock) {
+  Scene scene = test::empty_scene();
+  for (int i = 0; i < 10; ++i) scene.particle.push_back(test::ball(0.02 * i, 0, 0.01, 0, 0, 0, 0.01));
+  Simulation sim(scene, SimulationOptions{1, false});
+  World& w = sim.world();
+  VerletList& list = w.state.neighbours;
+  EXPECT_EQ(list.block_start, (std::vector<std::uint32_t>{0, 10, 10}));
+  list.block_share = {0.3, 0.7};
+  rebuild_neighbours(w);
+  EXPECT_EQ(list.block_start, (std::vector<std::uint32_t>{0, 10, 10}));
 }
 
 }  // namespace

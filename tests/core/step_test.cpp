@@ -74,10 +74,12 @@ TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
 }
 
 // Where the blocks are cut follows the clock on more than one thread (core/sim/block_balance.hpp),
-// so the bits must not depend on it: cuts far from equal, kept at every rebuild (one thread:
-// nothing is timed), give the pinned hashes.
+// so the bits must not depend on it: cuts far from equal, kept at every rebuild (a pool of two
+// stepping on one of them: nothing is timed), give the pinned hashes.
 std::uint64_t hash_with_cut(const Scene& scene, double first_share) {
-  Simulation sim(scene, SimulationOptions{1, false});
+  Simulation sim(scene, SimulationOptions{2, false});
+  sim.set_solo_stepping(true);
+  sim.world().balance = BlockBalance{};  // (the first forces ran on both threads, timed)
   sim.world().state.neighbours.block_share = {first_share, 1 - first_share};
   sim.settle();
   for (int k = 0; k < kSteps; ++k) sim.step();
@@ -93,6 +95,18 @@ TEST(PinnedHash, AnyCutOfTheBlocksKeepsTheBits) {
   EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::bead), 0.64)), kBead);
   EXPECT_EQ(hex(hash_with_cut(test::small_bed(MeshKind::floor), 0.22)), kFloor);
   EXPECT_EQ(hex(hash_with_cut(pinned_bed_on_planes(), 0.75)), kPlanes);
+}
+
+// A pool of one thread runs one block: no pair crosses, pass B has nothing to do, and the
+// bits are the pinned ones (expect_pinned's one-thread runs) as for the cut blocks of two.
+TEST(PinnedHash, OneThreadStepsOneBlock) {
+  Simulation sim(test::small_bed(MeshKind::woven), SimulationOptions{1, false});
+  sim.settle();
+  for (int k = 0; k < kSteps; ++k) sim.step();
+  const VerletList& list = sim.world().state.neighbours;
+  EXPECT_EQ(list.block_start[1], sim.world().state.particles.size());
+  EXPECT_EQ(list.cross_pairs(), 0u);
+  EXPECT_EQ(hex(sim.state_hash()), kWoven);
 }
 
 // The generic pass is the yardstick of the specialised ones: the same numbers in the same
