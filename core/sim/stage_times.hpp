@@ -18,7 +18,7 @@ enum class Stage : std::uint8_t {
   integration,       // pass A: the first half kick and the drift (paper Eqs. 11-14), NaN guard
   mesh_motion,       // the mesh and column to t + dt
   neighbour_list,    // the Verlet list and pair table rebuild, when the list is stale
-  pair_contacts,     // pass B: particle-particle pairs that cross blocks
+  pair_contacts,     // pass B: particle-particle pairs that cross blocks (the slowest block's, in the job of B and C)
   contacts_and_kick, // pass C: pairs inside a block, walls, mesh, gravity, second kick; overlap guard
   diagnostics,       // the clock, the sieve's tallies, the energy ledger, cycle blocking
 };
@@ -57,6 +57,13 @@ class StageClock {
     const Clock::time_point now = Clock::now();
     (*times_)[s] += std::chrono::duration<double>(now - last_).count();
     last_ = now;
+  }
+  // Of the time since the previous lap, seconds go to stage s; the rest stays for the next lap
+  // (a stage that ran inside a job of the next one: pass B in passes B and C).
+  void credit(Stage s, double seconds) {
+    if (!times_) return;
+    (*times_)[s] += seconds;
+    last_ += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   }
   void count_step() {
     if (times_) ++times_->steps;

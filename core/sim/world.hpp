@@ -4,6 +4,7 @@
 //   the work space (thread pool, neighbour list scratch) lives beside them.
 #pragma once
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -129,6 +130,13 @@ class World {
   std::vector<CrossResult> cross_results;
   SpacedArray<double> elastic;        // (n) elastic energy in the particle's contacts (pairs halved)
   std::array<Guard, kMaxThreads> thread_guards{};  // per-block results of a pass (blocks <= 64)
+  // Passes B and C run as one job (step_passes.cpp): per block, the number of the last contact
+  // pass whose B the block has finished, each on a cache line of its own.
+  struct alignas(64) CrossReady {
+    std::atomic<std::uint64_t> pass{0};
+  };
+  std::array<CrossReady, kMaxThreads> cross_ready{};
+  std::uint64_t contact_passes = 0;
   BlockBalance balance;               // where the next list build cuts the blocks (block_balance.hpp)
   PairTable pair_table;               // of the current list, built with it (rebuild_neighbours)
   // Run the generic force pass (every scene feature tested at run time) instead of the one

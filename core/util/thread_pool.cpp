@@ -3,11 +3,6 @@
 namespace sievelab {
 
 namespace {
-inline void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
 // About 0.2 ms of spinning before a worker sleeps: long enough to bridge the serial parts of
 // a step, short enough to leave the core to others (the window's thread) when the
 // simulation pauses.

@@ -20,6 +20,22 @@
 
 namespace sievelab {
 
+// The spinning thread's hint to the core (x86 pause): it leaves the other hardware thread and
+// the memory system the cycles a tight loop on a flag would take.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Spins (then yields, for a descheduled partner on a busy machine) until ready() holds.
+template <class Ready>
+inline void spin_until(Ready&& ready) {
+  for (int spins = 0; !ready();) {
+    if (++spins < 4000) cpu_relax(); else std::this_thread::yield();
+  }
+}
+
 class ThreadPool {
  public:
   explicit ThreadPool(int threads);  // threads <= 0: all cores

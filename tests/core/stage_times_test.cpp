@@ -7,6 +7,8 @@
 #include <chrono>
 
 #include "core/sim/simulation.hpp"
+#include "core/sim/stage_times.hpp"
+#include "core/sim/world.hpp"
 #include "test_scenes.hpp"
 
 namespace sievelab {
@@ -33,6 +35,37 @@ TEST(StageTimes, EveryStageIsTimedAndTheyFitInTheWallTime) {
   sim.reset_stage_times();
   EXPECT_EQ(sim.stage_times().steps, 0u);
   EXPECT_EQ(sim.stage_times().total_s(), 0.0);
+}
+
+// On two threads passes B and C run as one job: pass B's time is the slowest block's B inside
+// it, credited to pair_contacts, the rest of the job to contacts_and_kick.
+TEST(StageTimes, OnTwoThreadsPassBKeepsATimeOfItsOwn) {
+  Simulation sim(test::small_bed(MeshKind::woven), SimulationOptions{2, false});
+  sim.track_cycles();
+  sim.time_stages(true);
+  const auto before = std::chrono::steady_clock::now();
+  for (int k = 0; k < kSteps; ++k) sim.step();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+  const StageTimes& t = sim.stage_times();
+  ASSERT_GT(sim.world().state.neighbours.cross_pairs(), 0u);
+  EXPECT_GT(t[Stage::pair_contacts], 0.0);
+  EXPECT_GT(t[Stage::contacts_and_kick], 0.0);
+  EXPECT_LE(t.total_s(), wall_s);
+}
+
+// credit: part of the time since the last lap to one stage, the rest to the next lap; the
+// stages still add up to the clock's whole time.
+TEST(StageClock, CreditedTimeComesOutOfTheNextLap) {
+  StageTimes times;
+  const auto before = std::chrono::steady_clock::now();
+  StageClock clock(&times);
+  while (std::chrono::steady_clock::now() - before < std::chrono::milliseconds(4)) {}
+  clock.credit(Stage::pair_contacts, 1e-3);
+  clock.lap(Stage::contacts_and_kick);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+  EXPECT_DOUBLE_EQ(times[Stage::pair_contacts], 1e-3);
+  EXPECT_GT(times[Stage::contacts_and_kick], 2.9e-3);
+  EXPECT_LE(times.total_s(), wall_s);
 }
 
 TEST(StageTimes, OffByDefaultTheyStayZero) {
