@@ -121,25 +121,37 @@ void find_pairs(VerletList& list, const Particles& p, const CellGrid& g) {
   // index range (from i's own cell up in its own column), visited in the same order as cell by cell.
   constexpr long kColumns[5][2] = {{0, 0}, {0, 1}, {1, -1}, {1, 0}, {1, 1}};
   const long* dims = g.dims;
+  // raw pointers, and each particle's partners gathered without a branch into `near` before
+  // they are appended: with push_back in the loop the compiler reloads every array's address
+  // for every candidate (the test and the order are the same)
+  const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+  const double* __restrict radius = p.radius.data();
+  const double skin = list.skin_m;
+  const std::uint32_t* __restrict cell_start = sc.cell_start.data();
+  std::vector<std::uint32_t>& near_list = list.scratch.near;
+  if (near_list.size() < n + 1) near_list.resize(n + 1);
+  std::uint32_t* __restrict near = near_list.data();
   for (std::size_t i = 0; i < n; ++i) {
     long c[3];
     g.cell_of(p, i, c);
+    const double xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
+    std::size_t found = 0;
     for (const auto& d : kColumns) {
       const long cx = c[0] + d[0], cy = c[1] + d[1];
       if (cy < 0 || cx >= dims[0] || cy >= dims[1]) continue;
       const long z_lo = d[0] == 0 && d[1] == 0 ? c[2] : std::max(c[2] - 1, 0L), z_hi = std::min(c[2] + 1, dims[2] - 1);
       const std::size_t column = static_cast<std::size_t>((cx * dims[1] + cy) * dims[2]);
-      const std::uint32_t last = sc.cell_start[column + z_hi + 1];
-      for (std::uint32_t j = std::max<std::uint32_t>(sc.cell_start[column + z_lo], static_cast<std::uint32_t>(i + 1));
+      const std::uint32_t last = cell_start[column + z_hi + 1];
+      for (std::uint32_t j = std::max<std::uint32_t>(cell_start[column + z_lo], static_cast<std::uint32_t>(i + 1));
            j < last; ++j) {
-        const double rx = p.x[j] - p.x[i], ry = p.y[j] - p.y[i], rz = p.z[j] - p.z[i];
-        const double reach = p.radius[i] + p.radius[j] + list.skin_m;
-        if (rx * rx + ry * ry + rz * rz < reach * reach) {
-          list.owner.push_back(static_cast<std::uint32_t>(i));
-          list.partner.push_back(j);
-        }
+        const double rx = x[j] - xi, ry = y[j] - yi, rz = z[j] - zi;
+        const double reach = ri + radius[j] + skin;
+        near[found] = j;
+        found += rx * rx + ry * ry + rz * rz < reach * reach;
       }
     }
+    list.partner.insert(list.partner.end(), near, near + found);
+    list.owner.insert(list.owner.end(), found, static_cast<std::uint32_t>(i));
     list.offset[i + 1] = static_cast<std::uint32_t>(list.owner.size());
     // (a clamped stray particle can break the visiting order: sort to be sure)
     if (!std::is_sorted(list.partner.begin() + list.offset[i], list.partner.end()))

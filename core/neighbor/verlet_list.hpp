@@ -57,6 +57,7 @@ struct VerletList {
     std::vector<Held> old;  // the pairs with a history
     std::vector<std::uint32_t> living, cell_start, cell_index, order, fill;
     std::vector<std::uint32_t> renumber;  // (particles before the rebuild) new index, or kGone
+    std::vector<std::uint32_t> near;      // (particles + 1) one owner's partners as they are found
   } scratch;
 
   std::size_t pairs() const { return owner.size(); }
