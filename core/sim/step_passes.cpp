@@ -133,16 +133,29 @@ void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
   // pass C's time per block, for the next cut (block_balance.hpp): only while the blocks run on
   // threads of their own
   BlockBalance* const timed = w.pool->size() > 1 && !w.pool->solo() ? &w.balance : nullptr;
-  // Passes B and C as one job, a block's C waiting only for the B of the blocks before it: its
-  // C1 reads their slots, and their B read its velocities, which its C5 kicks (a later block's B
-  // touches nothing a C writes). A barrier between the passes would also hold each block for
-  // the B of the blocks after it. The tasks of every thread come in block order
-  // (ThreadPool::work_on), so the lowest block not done never waits.
+  // With a block per thread, passes B and C as one job, a block's C waiting only for the B of
+  // the blocks before it: its C1 reads their slots, and their B read its velocities, which its
+  // C5 kicks (a later block's B touches nothing a C writes). A barrier between the passes would
+  // also hold each block for the B of the blocks after it. The tasks of every thread come in
+  // block order (ThreadPool::work_on), so the lowest block not done never waits. With more
+  // blocks than threads a thread's later blocks would wait for the others' whole share (their
+  // B come after their C): then B for all, and C.
+  const bool one_job = blocks <= w.pool->size();
+  if (crossing && !one_job) {
+    w.pool->run_tasks(blocks, [&](int b) {
+      Guard local;  // on the thread's own stack: the guards side by side in parts share a cache line
+      cross_pairs(w, b, local);
+      parts[b] = local;
+    });
+    if (clock) clock->lap(Stage::pair_contacts);
+  }
   const std::uint64_t this_pass = ++w.contact_passes;
   std::array<double, kMaxThreads> cross_s{};  // each block's B, for the stage clock
   w.pool->run_tasks(blocks, [&](int b) {
     Guard local;  // on the thread's own stack: the guards side by side in parts share a cache line
-    if (crossing) {
+    if (crossing && !one_job) {
+      local = parts[b];  // its B's guard
+    } else if (crossing) {
       const StageClock::Clock::time_point start = clock ? StageClock::Clock::now() : StageClock::Clock::time_point{};
       cross_pairs(w, b, local);
       if (clock) cross_s[b] = std::chrono::duration<double>(StageClock::Clock::now() - start).count();
@@ -155,7 +168,7 @@ void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
     parts[b] = local;
   });
   // the stage clock: the slowest block's B is pass B's time, the rest of the job pass C's
-  if (clock) clock->credit(Stage::pair_contacts, *std::max_element(cross_s.begin(), cross_s.begin() + blocks));
+  if (clock && one_job) clock->credit(Stage::pair_contacts, *std::max_element(cross_s.begin(), cross_s.begin() + blocks));
   for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
   if (!kick) {
     // A forces-only pass may be undone by its caller (reset_energy_ledger puts the histories
