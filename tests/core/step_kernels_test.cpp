@@ -90,6 +90,7 @@ void expect_scan_stops_where_pair_contact_works(Bed& b) {
     stops += static_cast<int>(scanned.size());
     works += static_cast<int>(expected.size());
   }
+  EXPECT_EQ(stops, works);
   // the bed must have both kinds of pair, or the comparison shows nothing
   EXPECT_GT(works, 0);
   EXPECT_LT(works, static_cast<int>(b.partner.size()));
