@@ -150,7 +150,7 @@ void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
     if (clock) clock->lap(Stage::pair_contacts);
   }
   const std::uint64_t this_pass = ++w.contact_passes;
-  std::array<double, kMaxThreads> cross_s{};  // each block's B, for the stage clock
+  std::array<double, kMaxThreads> cross_s;  // each block's B, for the stage clock (written with it on)
   w.pool->run_tasks(blocks, [&](int b) {
     Guard local;  // on the thread's own stack: the guards side by side in parts share a cache line
     if (crossing && !one_job) {
@@ -168,7 +168,7 @@ void contact_forces(World& w, Guard& guard, bool kick, StageClock* clock) {
     parts[b] = local;
   });
   // the stage clock: the slowest block's B is pass B's time, the rest of the job pass C's
-  if (clock && one_job) clock->credit(Stage::pair_contacts, *std::max_element(cross_s.begin(), cross_s.begin() + blocks));
+  if (clock && one_job && crossing) clock->credit(Stage::pair_contacts, *std::max_element(cross_s.begin(), cross_s.begin() + blocks));
   for (int b = 0; b < blocks; ++b) combine(guard, parts[b]);
   if (!kick) {
     // A forces-only pass may be undone by its caller (reset_energy_ledger puts the histories

@@ -6,7 +6,7 @@ namespace {
 // About 0.2 ms of spinning before a worker sleeps: long enough to bridge the serial parts of
 // a step, short enough to leave the core to others (the window's thread) when the
 // simulation pauses.
-constexpr int kSpins = 4000;
+constexpr int kSpins = kSpinsBeforeYield;
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
@@ -62,10 +62,7 @@ void ThreadPool::dispatch(Trampoline fn, void* ctx, int tasks) {
     wake_.notify_all();
   }
   work_on(0, word);
-  int spins = 0;
-  while (done_.load(std::memory_order_acquire) != tasks) {
-    if (++spins < kSpins) cpu_relax(); else std::this_thread::yield();
-  }
+  spin_until([&] { return done_.load(std::memory_order_acquire) == tasks; });
 }
 
 void ThreadPool::worker_loop(int me) {

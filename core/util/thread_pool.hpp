@@ -28,11 +28,13 @@ inline void cpu_relax() {
 #endif
 }
 
-// Spins (then yields, for a descheduled partner on a busy machine) until ready() holds.
+// Spins about 0.2 ms on the pause hint, then yields (for a descheduled partner on a busy
+// machine), until ready() holds: the pool's wait for a job's end and the step's waits on flags.
+inline constexpr int kSpinsBeforeYield = 4000;
 template <class Ready>
 inline void spin_until(Ready&& ready) {
   for (int spins = 0; !ready();) {
-    if (++spins < 4000) cpu_relax(); else std::this_thread::yield();
+    if (++spins < kSpinsBeforeYield) cpu_relax(); else std::this_thread::yield();
   }
 }
 
