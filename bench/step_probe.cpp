@@ -97,7 +97,7 @@ double first_block_share(const VerletList& list) {
 int main(int argc, char** argv) {
   std::string mesh = "floor", dump, cache_dir = ".", write_bed;
   int scale = 1, threads = 1, reps = 1;
-  bool generic = false, frictionless = false;
+  bool generic = false, frictionless = false, stage_times = false;
   double timed_s = 0.2, warmup_s = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
@@ -116,11 +116,12 @@ int main(int argc, char** argv) {
     else if (k == "--write-bed") write_bed = next();
     else if (k == "--generic") generic = true;            // the generic force pass (World::generic_step)
     else if (k == "--frictionless") frictionless = true;  // friction_particle = friction_wall = 0
+    else if (k == "--stage-times") stage_times = true;    // the timed steps' stages (stage_times.hpp), ns per particle-step
     else {
       std::fprintf(stderr,
                    "usage: %s [--mesh floor|woven|plate|bead|none] [--scale K] [--threads N] [--timed-s T] [--warmup-s W]\n"
                    "          [--reps R] [--dump LIGGGHTS_DUMP] [--cache-dir DIR] [--write-bed FILE]\n"
-                   "          [--generic] [--frictionless]\n", argv[0]);
+                   "          [--generic] [--frictionless] [--stage-times]\n", argv[0]);
       return k == "-h" || k == "--help" ? 0 : 2;
     }
   }
@@ -145,6 +146,8 @@ int main(int argc, char** argv) {
     const auto steps = static_cast<std::uint64_t>(timed_s / scene.time.dt_s + 0.5);
     double particle_steps = 0;
     const std::uint64_t builds0 = sim.world().state.neighbours.builds;
+    sim.world().time_stages = stage_times;
+    sim.world().stage_times = StageTimes{};
     CALLGRIND_START_INSTRUMENTATION;
     const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -167,6 +170,12 @@ int main(int argc, char** argv) {
                 st.contacts_per_particle, sim.particle_count(), cpu, particle_steps / cpu,
                 static_cast<unsigned long long>(sim.world().state.neighbours.builds - builds0), ru.ru_maxrss, load1(), rep,
                 cpu_clone_in_use(), first_block_share(sim.world().state.neighbours));
+    if (stage_times) {
+      std::printf("stages_ns_per_particle_step");
+      for (int st = 0; st < kStageCount; ++st)
+        std::printf(" %s=%.2f", stage_name(static_cast<Stage>(st)), 1e9 * sim.world().stage_times.seconds[st] / particle_steps);
+      std::printf("\n");
+    }
     std::fflush(stdout);
   }
   return 0;

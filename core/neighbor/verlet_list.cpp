@@ -223,6 +223,11 @@ void carry_histories(VerletList& list) {
 
 }  // namespace
 
+void recut_blocks(VerletList& list, std::size_t n) {
+  if (list.offset.size() != n + 1) return;  // no list yet: the first build cuts it
+  cut_blocks(list, n);
+}
+
 SIEVELAB_CPU_CLONES void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive) {
   hold_histories(list);
   const CellGrid grid = grid_of_living(list, p, alive);

@@ -36,8 +36,8 @@ struct VerletList {
   // (blocks) each block's share of the particles at the next build, summing to 1; ignored
   // (equal shares) unless it has one per block
   std::vector<double> block_share;
-  // every particle in the first block, the others empty (set by the step for a pool of one
-  // thread: with nothing to split, a cut only adds cross pairs and pass B); before block_share
+  // every particle in the first block, the others empty (set by the step while one thread runs
+  // them all: with nothing to split, a cut only adds cross pairs and pass B); before block_share
   bool one_block = false;
   std::vector<std::uint32_t> cross_begin;  // (n)
   std::vector<std::uint32_t> cross_slot;   // (n) slot of i's first cross pair; the rest follow
@@ -73,5 +73,10 @@ int block_count(std::size_t n);
 // Rebuilds the list. Particles with alive[i] == 0 are removed; the rest are reordered by cell.
 // alive is resized to the new particle count (all 1).
 void build_verlet_list(VerletList& list, Particles& p, std::vector<std::uint8_t>& alive);
+
+// Cuts the n particles of the list into blocks again, as a build would (one_block,
+// block_share), and with them which pairs cross and their slots; the pairs, their order and
+// histories stay, so the steps' bits do too. Nothing before the first build.
+void recut_blocks(VerletList& list, std::size_t n);
 
 }  // namespace sievelab

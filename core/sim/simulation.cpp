@@ -164,7 +164,7 @@ std::uint64_t Simulation::step_count() const { return world_->state.step; }
 int Simulation::particle_count() const { return static_cast<int>(world_->state.particles.size()); }
 int Simulation::threads() const { return world_->model.threads; }
 
-void Simulation::set_solo_stepping(bool on) { world_->pool->set_solo(on); }
+void Simulation::set_solo_stepping(bool on) { sievelab::set_solo_stepping(*world_, on); }
 
 void Simulation::set_vibration(double frequency_hz, double amplitude_m) {
   World& w = *world_;

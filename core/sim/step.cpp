@@ -103,11 +103,22 @@ void rebuild_neighbours(World& w) {
   if (s.alive.size() != s.particles.size()) s.alive.assign(s.particles.size(), 1);
   if (s.particles.wall_live.size() != s.particles.size()) s.particles.wall_live.assign(s.particles.size(), kWallSlots);
   // where to cut the blocks this time; one thread runs them all: one block (the bits are the
-  // same for any cut, PinnedHash.AnyCutOfTheBlocksKeepsTheBits)
-  s.neighbours.one_block = w.pool->size() == 1;
+  // same for any cut, PinnedHash.AnyCutOfTheBlocksKeepsTheBits), also while set_solo_stepping
+  // has it so
+  if (w.pool->size() == 1) s.neighbours.one_block = true;
   rebalance_blocks(w.balance, s.neighbours);
   build_verlet_list(s.neighbours, s.particles, s.alive);
   build_pair_table(w);  // what each pair's contact needs that only the pair decides
+}
+
+void set_solo_stepping(World& w, bool on) {
+  if (w.pool->solo() == on) return;
+  w.pool->set_solo(on);
+  if (w.pool->size() == 1) return;
+  // one block while one thread runs them all, as on a pool of one (rebuild_neighbours): the
+  // window's steps beside its renderer; the blocks of all threads again when they come back
+  w.state.neighbours.one_block = on;
+  recut_blocks(w.state.neighbours, w.state.particles.size());
 }
 
 void compute_forces(World& w, Guard& guard) { contact_forces(w, guard, /*kick=*/false); }

@@ -159,5 +159,8 @@ void step_world(World& w);
 // neighbour list with the pair constants that go with it.
 void compute_forces(World& w, Guard& guard);
 void rebuild_neighbours(World& w);
+// The next steps on the calling thread alone, the other threads asleep (ThreadPool::set_solo),
+// in one block, until it is turned off: never changes a result.
+void set_solo_stepping(World& w, bool on);
 
 }  // namespace sievelab

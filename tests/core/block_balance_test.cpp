@@ -76,8 +76,8 @@ TEST(BlockBalance, TheListCutsWhereTheSharesSay) {
   Scene scene = test::empty_scene();
   for (int i = 0; i < 10; ++i) scene.particle.push_back(test::ball(0.02 * i, 0, 0.01, 0, 0, 0, 0.01));
   Simulation sim(scene, SimulationOptions{2, false});
-  sim.set_solo_stepping(true);
   World& w = sim.world();
+  w.pool->set_solo(true);  // the pool alone: its two blocks on one thread, nothing timed
   w.balance = BlockBalance{};  // (the first forces ran on both threads, timed)
   VerletList& list = w.state.neighbours;
   ASSERT_EQ(list.blocks(), 2);

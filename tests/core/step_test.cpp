@@ -62,15 +62,30 @@ TEST(PinnedHash, Floor) { expect_pinned(test::small_bed(MeshKind::floor), kFloor
 TEST(PinnedHash, PlaneWithoutMesh) { expect_pinned(pinned_bed_on_planes(), kPlanes); }
 
 // The window runs some steps on one thread (while it draws a frame) and the rest on all of
-// them (Simulation::set_solo_stepping): switching back and forth keeps the bits.
-TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
-  Simulation sim(test::small_bed(MeshKind::woven), SimulationOptions{2, false});
+// them (Simulation::set_solo_stepping), the solo ones in one block: switching back and forth,
+// the list cut again at each switch and built during both, keeps the bits.
+std::uint64_t hash_switching_solo(const Scene& scene, int period) {
+  Simulation sim(scene, SimulationOptions{2, false});
   sim.settle();
+  const VerletList& list = sim.world().state.neighbours;
+  int solo_steps = 0, solo_steps_in_one_block = 0, pooled_steps_in_two = 0;
   for (int k = 0; k < kSteps; ++k) {
-    sim.set_solo_stepping(k / 7 % 2 == 1);
+    const bool solo = k / period % 2 == 1;
+    sim.set_solo_stepping(solo);
     sim.step();
+    const bool one_block = list.block_start[1] == sim.world().state.particles.size();
+    solo_steps += solo;
+    solo_steps_in_one_block += solo && one_block;
+    pooled_steps_in_two += !solo && !one_block;
   }
-  EXPECT_EQ(hex(sim.state_hash()), kWoven);
+  EXPECT_EQ(solo_steps_in_one_block, solo_steps);
+  EXPECT_EQ(pooled_steps_in_two, kSteps - solo_steps);
+  return sim.state_hash();
+}
+TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
+  EXPECT_EQ(hex(hash_switching_solo(test::small_bed(MeshKind::woven), 7)), kWoven);
+  EXPECT_EQ(hex(hash_switching_solo(test::small_bed(MeshKind::floor), 5)), kFloor);
+  EXPECT_EQ(hex(hash_switching_solo(pinned_bed_on_planes(), 40)), kPlanes);
 }
 
 // Where the blocks are cut follows the clock on more than one thread (core/sim/block_balance.hpp),
@@ -78,7 +93,7 @@ TEST(PinnedHash, SoloSteppingSwitchedMidRunKeepsTheBits) {
 // stepping on one of them: nothing is timed), give the pinned hashes.
 std::uint64_t hash_with_cut(const Scene& scene, double first_share) {
   Simulation sim(scene, SimulationOptions{2, false});
-  sim.set_solo_stepping(true);
+  sim.world().pool->set_solo(true);  // the pool alone: its two blocks on one thread, nothing timed
   sim.world().balance = BlockBalance{};  // (the first forces ran on both threads, timed)
   sim.world().state.neighbours.block_share = {first_share, 1 - first_share};
   sim.settle();
