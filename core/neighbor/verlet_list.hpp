@@ -7,7 +7,7 @@
 // Blocks (for a force pass that is the same on any number of threads): the sorted particles
 // are cut into a number of contiguous blocks chosen from the particle count alone, of the
 // lengths block_share asks for (equal by default; the step sets it, core/sim/block_balance.hpp),
-// or with one_block all in the first (the step's choice for a pool of one thread).
+// or with one_block all in the first (the step's choice while one thread runs them all).
 // Cells are ordered with x slowest, so a block is a slab across the column and few pairs
 // cross from one block into the next. A pair whose two particles lie in one block is summed
 // straight into both particles (owner order), a "cross" pair's result goes through a slot that
