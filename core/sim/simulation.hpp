@@ -157,8 +157,8 @@ class Simulation {
   std::uint64_t step_count() const;
   int particle_count() const;       // particles still in the simulation
   int threads() const;
-  // Solo stepping: the next steps run on the calling thread alone and the other threads sleep
-  // (ThreadPool::set_solo), until it is turned off. Never changes a result.
+  // Solo stepping: the next steps run on the calling thread alone, as one block, and the other
+  // threads sleep (ThreadPool::set_solo), until it is turned off. Never changes a result.
   void set_solo_stepping(bool on);
 
   // Live vibration change (window sliders): takes effect at the next step, the mesh's
