@@ -146,8 +146,8 @@ int main(int argc, char** argv) {
     const auto steps = static_cast<std::uint64_t>(timed_s / scene.time.dt_s + 0.5);
     double particle_steps = 0;
     const std::uint64_t builds0 = sim.world().state.neighbours.builds;
-    sim.world().time_stages = stage_times;
-    sim.world().stage_times = StageTimes{};
+    sim.time_stages(stage_times);
+    sim.reset_stage_times();
     CALLGRIND_START_INSTRUMENTATION;
     const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
     if (stage_times) {
       std::printf("stages_ns_per_particle_step");
       for (int st = 0; st < kStageCount; ++st)
-        std::printf(" %s=%.2f", stage_name(static_cast<Stage>(st)), 1e9 * sim.world().stage_times.seconds[st] / particle_steps);
+        std::printf(" %s=%.2f", stage_name(static_cast<Stage>(st)), 1e9 * sim.stage_times().seconds[st] / particle_steps);
       std::printf("\n");
     }
     std::fflush(stdout);
